@@ -1,0 +1,84 @@
+cmake_minimum_required(VERSION 3.17)
+project(gfxlab VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 17)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(GFX_WERROR "Treat warnings in hand-written code as errors" OFF)
+option(GFX_SANITIZE "Build with AddressSanitizer and UBSan (no recovery)" OFF)
+
+# Same output bytes at every optimization level and with every compiler.
+add_compile_options(-ffp-contract=off -fno-fast-math)
+add_compile_definitions(_POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
+if(GFX_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+set(GFX_WARN -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
+if(GFX_WERROR)
+  list(APPEND GFX_WARN -Werror)
+endif()
+
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(GIF REQUIRED)
+find_package(JPEG REQUIRED)
+find_package(Freetype REQUIRED)
+find_package(BISON 3.6 REQUIRED)
+find_package(FLEX 2.6 REQUIRED)
+find_package(Threads REQUIRED)
+find_library(EDIT_LIBRARY edit)
+find_path(EDIT_INCLUDE_DIR editline/readline.h)
+
+# ---- runtime/: the graphics library (knows nothing of the language) ----
+file(GLOB GFX_RUNTIME_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/*.c)
+add_library(gfx_runtime STATIC ${GFX_RUNTIME_SRC})
+target_include_directories(gfx_runtime PUBLIC ${CMAKE_SOURCE_DIR}/runtime)
+target_compile_options(gfx_runtime PRIVATE ${GFX_WARN})
+target_link_libraries(gfx_runtime PUBLIC PNG::PNG ZLIB::ZLIB GIF::GIF JPEG::JPEG
+                      Freetype::Freetype m)
+target_compile_definitions(gfx_runtime PRIVATE
+  GFX_DEFAULT_FONT_DIR="/usr/share/fonts/truetype/dejavu")
+
+# ---- grammar/: scanner, parser, AST ----
+BISON_TARGET(GfxParser ${CMAKE_SOURCE_DIR}/grammar/parser.y ${CMAKE_BINARY_DIR}/parser.c
+             DEFINES_FILE ${CMAKE_BINARY_DIR}/parser.h
+             COMPILE_FLAGS "-Wall -Wcounterexamples")
+FLEX_TARGET(GfxLexer ${CMAKE_SOURCE_DIR}/grammar/lexer.l ${CMAKE_BINARY_DIR}/lexer.c
+            DEFINES_FILE ${CMAKE_BINARY_DIR}/lexer.h)
+ADD_FLEX_BISON_DEPENDENCY(GfxLexer GfxParser)
+add_library(gfx_generated OBJECT ${BISON_GfxParser_OUTPUTS} ${FLEX_GfxLexer_OUTPUTS})
+target_include_directories(gfx_generated PUBLIC ${CMAKE_SOURCE_DIR}/grammar ${CMAKE_BINARY_DIR})
+target_compile_options(gfx_generated PRIVATE -Wno-unused-function)
+file(GLOB GFX_GRAMMAR_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/grammar/*.c)
+add_library(gfx_grammar STATIC ${GFX_GRAMMAR_SRC} $<TARGET_OBJECTS:gfx_generated>)
+target_include_directories(gfx_grammar PUBLIC ${CMAKE_SOURCE_DIR}/grammar ${CMAKE_BINARY_DIR})
+target_compile_options(gfx_grammar PRIVATE ${GFX_WARN})
+
+# ---- interp/: values, evaluator, builtins, CLI ----
+file(GLOB GFX_INTERP_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/interp/*.c)
+list(REMOVE_ITEM GFX_INTERP_SRC ${CMAKE_SOURCE_DIR}/interp/main.c)
+add_library(gfx_interp STATIC ${GFX_INTERP_SRC})
+target_include_directories(gfx_interp PUBLIC ${CMAKE_SOURCE_DIR}/interp)
+target_compile_options(gfx_interp PRIVATE ${GFX_WARN})
+target_compile_definitions(gfx_interp PRIVATE GFX_VERSION="${PROJECT_VERSION}")
+target_link_libraries(gfx_interp PUBLIC gfx_grammar gfx_runtime Threads::Threads)
+if(EDIT_LIBRARY AND EDIT_INCLUDE_DIR)
+  target_compile_definitions(gfx_interp PRIVATE GFX_HAVE_EDITLINE=1)
+  target_include_directories(gfx_interp PRIVATE ${EDIT_INCLUDE_DIR})
+  target_link_libraries(gfx_interp PUBLIC ${EDIT_LIBRARY})
+endif()
+
+add_executable(gfxlab ${CMAKE_SOURCE_DIR}/interp/main.c)
+target_compile_options(gfxlab PRIVATE ${GFX_WARN})
+target_link_libraries(gfxlab PRIVATE gfx_interp)
+
+# ---- tests ----
+enable_testing()
+add_subdirectory(tests)

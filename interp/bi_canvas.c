@@ -1,0 +1,230 @@
+/* bi_canvas: the canvas, pixels, colour state and saving. */
+#include "builtins.h"
+#include "eval.h"
+#include "png_io.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+/* {====== Paths ======} */
+
+static void join_path(const char *dir, const char *path, char *buf, size_t cap)
+{
+    if (path[0] == '/' || !dir[0])
+        snprintf(buf, cap, "%s", path);
+    else
+        snprintf(buf, cap, "%s/%s", dir, path);
+}
+
+void bi_path_in(Interp *I, const char *path, char *buf, size_t cap)
+{
+    join_path(I->script_dir, path, buf, cap);
+}
+
+void bi_path_out(Interp *I, const char *path, char *buf, size_t cap)
+{
+    join_path(I->out_dir, path, buf, cap);
+}
+
+/* {====== Natives and fields ======} */
+
+void bi_format_native(StrBuf *b, Value v)
+{
+    sb_printf(b, "<%s>", AS_NATIVE(v)->kind->name);
+}
+
+static Value tuple_field(Interp *I, Value v, const char *name, const Ast *at)
+{
+    ObjTuple *t = AS_TUPLE(v);
+    int k = strcmp(name, "x") == 0 ? 0 : strcmp(name, "y") == 0 ? 1 : strcmp(name, "z") == 0 ? 2 : -1;
+    if (k < 0)
+        interp_raise(I, 70, at, "a point has no field '%s' (use .x, .y or .z)", name);
+    if (k >= t->len)
+        interp_raise(I, 70, at, "a point of %d values has no .%s", t->len, name);
+    return t->items[k];
+}
+
+static Value color_field(Interp *I, Color c, const char *name, const Ast *at)
+{
+    if (strcmp(name, "r") == 0)
+        return val_num(c.r);
+    if (strcmp(name, "g") == 0)
+        return val_num(c.g);
+    if (strcmp(name, "b") == 0)
+        return val_num(c.b);
+    if (strcmp(name, "a") == 0)
+        return val_num(c.a);
+    if (strcmp(name, "index") == 0)
+        return c.index == COLOR_RGB ? val_nil() : val_num(c.index);
+    interp_raise(I, 70, at, "a color has no field '%s' (use .r, .g, .b, .a or .index)", name);
+}
+
+Value bi_field(Interp *I, Value v, const char *name, const Ast *at)
+{
+    if (val_is(v, OBJ_TUPLE))
+        return tuple_field(I, v, name, at);
+    if (v.type == VAL_COLOR)
+        return color_field(I, v.as.color, name, at);
+    interp_raise(I, 70, at, "%s has no field '%s'", val_type_name(v), name);
+}
+
+/* {====== Canvas ======} */
+
+static Value bi_canvas(Interp *I, BiArgs *a)
+{
+    int w = bi_int(I, a, 0), h = bi_int(I, a, 1);
+    if (w < 1 || h < 1)
+        bi_error(I, "size %dx%d is empty (each side must be at least 1)", w, h);
+    if (w > I->lim.max_side || h > I->lim.max_side)
+        bi_error(I, "size %dx%d exceeds the limit of %d pixels per side", w, h, I->lim.max_side);
+    if ((double)w * h * 4 > (double)I->lim.max_pixel_bytes)
+        bi_error(I, "size %dx%d exceeds the limit of %zu MiB of pixels", w, h,
+                 I->lim.max_pixel_bytes >> 20);
+    img_doc_free(&I->rs, I->doc);
+    I->doc = NULL;
+    I->doc_w = w;
+    I->doc_h = h;
+    interp_doc(I);
+    return val_nil();
+}
+
+/* Paint for a colour value on the current document. */
+static RsPaint paint_of(Interp *I, Color c, RsOp op)
+{
+    if (c.index != COLOR_RGB)
+        return rs_paint_index(&interp_doc(I)->pal, c.index, op);
+    uint8_t rgba[4] = {c.r, c.g, c.b, c.a};
+    return rs_paint_rgba(rgba, op);
+}
+
+static Value bi_background(Interp *I, BiArgs *a)
+{
+    ImgDoc *d = interp_doc(I);
+    RsPaint p = paint_of(I, bi_color(a, 0), RS_OP_COPY);
+    if (p.op == RS_OP_OVER)
+        p.op = RS_OP_COPY; /* a translucent background replaces, not blends */
+    img_layer_fill(d, d->layers[d->current], &p);
+    return val_nil();
+}
+
+/* Apply the current 2D transform to (x, y). */
+static void xf_apply(const Interp *I, double x, double y, double *ox, double *oy)
+{
+    const double *m = I->gs.xf;
+    *ox = m[0] * x + m[1] * y + m[2];
+    *oy = m[3] * x + m[4] * y + m[5];
+}
+
+static Value bi_putpixel(Interp *I, BiArgs *a)
+{
+    double x, y;
+    xf_apply(I, bi_num(a, 0), bi_num(a, 1), &x, &y);
+    Color c = a->given[2] ? bi_color(a, 2) : I->gs.color;
+    RsCanvas cv;
+    interp_canvas(I, &cv);
+    RsPaint p = paint_of(I, c, RS_OP_COPY);
+    if (fabs(x) < 1e9 && fabs(y) < 1e9)
+        rs_plot(&cv, (int)floor(x + 0.5), (int)floor(y + 0.5), &p);
+    return val_nil();
+}
+
+static Value bi_getpixel(Interp *I, BiArgs *a)
+{
+    double x, y;
+    xf_apply(I, bi_num(a, 0), bi_num(a, 1), &x, &y);
+    RsCanvas cv;
+    interp_canvas(I, &cv);
+    uint8_t rgba[4], idx;
+    if (!(fabs(x) < 1e9 && fabs(y) < 1e9) ||
+        !rs_read(&cv, (int)floor(x + 0.5), (int)floor(y + 0.5), rgba, &idx))
+        return val_nil();
+    Color c = {rgba[0], rgba[1], rgba[2], rgba[3], idx == RS_NOINDEX ? COLOR_RGB : idx};
+    return val_color(c);
+}
+
+static Value bi_color_set(Interp *I, BiArgs *a)
+{
+    I->gs.color = bi_color(a, 0);
+    return val_nil();
+}
+
+static Value bi_fill_set(Interp *I, BiArgs *a)
+{
+    I->gs.fill = bi_color(a, 0);
+    return val_nil();
+}
+
+static Value bi_getmaxx(Interp *I, BiArgs *a)
+{
+    (void)a;
+    return val_num(I->doc ? I->doc->w - 1 : I->doc_w - 1);
+}
+
+static Value bi_getmaxy(Interp *I, BiArgs *a)
+{
+    (void)a;
+    return val_num(I->doc ? I->doc->h - 1 : I->doc_h - 1);
+}
+
+/* {====== Saving ======} */
+
+static const char *extension(const char *path)
+{
+    const char *dot = strrchr(path, '.');
+    const char *slash = strrchr(path, '/');
+    return dot && (!slash || dot > slash) ? dot : "";
+}
+
+/* Write the composite of the document to path (already resolved). */
+int bi_save_png(Interp *I, const char *path)
+{
+    RsImage *im = img_doc_composite(&I->rs, interp_doc(I));
+    if (!im)
+        interp_rs_fail(I, RS_ERR);
+    int rc = png_save(&I->rs, path, im, NULL);
+    rs_image_free(&I->rs, im);
+    return rc;
+}
+
+static Value bi_save(Interp *I, BiArgs *a)
+{
+    const char *path = bi_str(a, 0);
+    if (!path[0])
+        bi_arg_error(I, a, 0, "file name must not be empty");
+    const char *ext = extension(path);
+    if (strcasecmp(ext, ".png") != 0)
+        bi_arg_error(I, a, 0, "cannot save '%s': unsupported file type '%s' (use .png)", path,
+                     ext[0] ? ext : "(none)");
+    char full[4096];
+    bi_path_out(I, path, full, sizeof full);
+    if (bi_save_png(I, full) != RS_OK) {
+        const Ast *at = a->node[0];
+        interp_raise(I, 74, at, "save: %s", I->rs.err);
+    }
+    I->saved = true;
+    I->nsaved++;
+    return val_nil();
+}
+
+const Builtin bi_canvas_table[] = {
+    {"canvas", bi_canvas, "w:int=640, h:int=480",
+     "Start a new black canvas of w x h pixels (the default canvas is 640x480)."},
+    {"background", bi_background, "color:color", "Fill the current layer with a colour."},
+    {"putpixel", bi_putpixel, "x:num, y:num, color:color?",
+     "Set one pixel (default: the current colour)."},
+    {"getpixel", bi_getpixel, "x:num, y:num",
+     "The colour of a pixel (a palette colour if drawn with one), nil outside the canvas."},
+    {"color", bi_color_set, "c:color", "Set the drawing colour (as a with-item: just there)."},
+    {"fill", bi_fill_set, "c:color", "Set the fill colour (as a with-item: just there)."},
+    {"getmaxx", bi_getmaxx, "", "The largest x coordinate (width - 1)."},
+    {"getmaxy", bi_getmaxy, "", "The largest y coordinate (height - 1)."},
+    {"save", bi_save, "path:str",
+     "Write the canvas to a PNG file (relative paths go to the output directory)."},
+    {NULL, NULL, NULL, NULL},
+};
+
+const BiConst bi_canvas_consts[] = {
+    {NULL, {0}, NULL},
+};

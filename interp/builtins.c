@@ -1,0 +1,634 @@
+/* builtins: the registry, signature parsing, argument checks and the
+ * generated reference (see builtins.h). */
+#include "builtins.h"
+
+#include "eval.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Every table of the interpreter, in documentation order. */
+typedef struct BiDomain {
+    const char *name;          /* heading in the reference */
+    const Builtin *fns;
+    const BiConst *consts;
+} BiDomain;
+
+static const BiDomain domains[] = {
+    {"Core: values, math, strings, lists", bi_core_table, bi_core_consts},
+    {"Canvas and output", bi_canvas_table, bi_canvas_consts},
+    {NULL, NULL, NULL},
+};
+
+enum { PF_OPTIONAL = 1, PF_DEFAULT = 2 };
+enum { DK_NUM, DK_STR, DK_BOOL, DK_NIL, DK_CONST };
+
+typedef struct BiParam {
+    const char *name;
+    uint32_t types;
+    uint8_t flags;     /* PF_* */
+    uint8_t dkind;     /* kind of default (DK_*) */
+    double dnum;
+    const char *dstr;
+    Value dval;
+} BiParam;
+
+typedef struct BiSpec {
+    const Builtin *bi;
+    BiParam *params;
+    int n;
+    bool variadic;
+    int block;         /* 0 none, 1 optional, 2 required */
+} BiSpec;
+
+typedef struct BiRegistry {
+    BiSpec *specs;             /* one per builtin */
+    int nspecs;
+    const BiSpec **fn_hash;    /* open addressing by name */
+    const BiConst **c_hash;
+    int hash_size;             /* power of two */
+    char *sigbuf;              /* copies of signatures, cut into names */
+} BiRegistry;
+
+/* {====== Hashing ======} */
+
+static uint32_t name_hash(const char *s)
+{
+    uint32_t h = 2166136261u;
+    for (; *s; s++) {
+        h ^= (uint8_t)*s;
+        h *= 16777619u;
+    }
+    return h;
+}
+
+static void hash_put(void **table, int size, const char *name, void *entry,
+                     const char *(*key)(const void *))
+{
+    uint32_t i = name_hash(name) & (uint32_t)(size - 1);
+    while (table[i] && strcmp(key(table[i]), name) != 0)
+        i = (i + 1) & (uint32_t)(size - 1);
+    if (!table[i])
+        table[i] = entry;
+}
+
+static const char *spec_key(const void *e) { return ((const BiSpec *)e)->bi->name; }
+static const char *const_key(const void *e) { return ((const BiConst *)e)->name; }
+
+static const void *hash_get(const void *const *table, int size, const char *name,
+                            const char *(*key)(const void *))
+{
+    uint32_t i = name_hash(name) & (uint32_t)(size - 1);
+    while (table[i]) {
+        if (strcmp(key(table[i]), name) == 0)
+            return table[i];
+        i = (i + 1) & (uint32_t)(size - 1);
+    }
+    return NULL;
+}
+
+/* {====== Signatures ======} */
+
+static uint32_t type_bit(const char *t, size_t n)
+{
+    static const struct {
+        const char *name;
+        uint32_t bit;
+    } types[] = {{"num", T_NUM}, {"int", T_INT}, {"str", T_STR}, {"bool", T_BOOL},
+                 {"color", T_COLOR}, {"list", T_LIST}, {"point", T_POINT},
+                 {"point3", T_POINT3}, {"xform", T_XFORM}, {"fn", T_FN}, {"image", T_IMAGE},
+                 {"nil", T_NIL}, {"seq", T_SEQ}, {"native", T_NATIVE}, {"any", T_ANY}};
+    for (size_t i = 0; i < sizeof types / sizeof *types; i++)
+        if (strlen(types[i].name) == n && strncmp(types[i].name, t, n) == 0)
+            return types[i].bit;
+    return 0;
+}
+
+static void parse_default(Interp *I, BiParam *p, char *d)
+{
+    p->flags |= PF_DEFAULT;
+    char *end;
+    double x = strtod(d, &end);
+    if (end != d && *end == 0) {
+        p->dkind = DK_NUM;
+        p->dnum = x;
+    } else if (d[0] == '"') {
+        p->dkind = DK_STR;
+        d[strlen(d) - 1] = 0;
+        p->dstr = d + 1;
+    } else if (strcmp(d, "true") == 0 || strcmp(d, "false") == 0) {
+        p->dkind = DK_BOOL;
+        p->dnum = d[0] == 't';
+    } else if (strcmp(d, "nil") == 0) {
+        p->dkind = DK_NIL;
+    } else {
+        const BiConst *c = bi_lookup_const(I, d);
+        p->dkind = c ? DK_CONST : DK_NIL;
+        p->dval = c ? c->value : val_nil();
+    }
+}
+
+/* Parse one "name:type|type=default" (or "name:type?") in place. */
+static void parse_param(Interp *I, BiParam *p, char *s)
+{
+    memset(p, 0, sizeof *p);
+    char *colon = strchr(s, ':');
+    char *eq = strchr(s, '=');
+    if (eq)
+        *eq = 0;
+    p->name = s;
+    if (colon) {
+        *colon = 0;
+        char *t = colon + 1;
+        size_t len = strlen(t);
+        if (len && t[len - 1] == '?') {
+            p->flags |= PF_OPTIONAL;
+            t[--len] = 0;
+        }
+        while (*t) {
+            size_t n = strcspn(t, "|");
+            p->types |= type_bit(t, n);
+            t += n + (t[n] == '|');
+        }
+    } else {
+        p->types = T_ANY;
+    }
+    if (eq)
+        parse_default(I, p, eq + 1);
+}
+
+/* Split a signature at ", " outside quotes. */
+static int split_sig(char *s, char **parts, int max)
+{
+    int n = 0;
+    bool quoted = false;
+    char *start = s;
+    for (char *c = s;; c++) {
+        if (*c == '"')
+            quoted = !quoted;
+        if ((*c == ',' && !quoted) || *c == 0) {
+            bool last = *c == 0;
+            *c = 0;
+            while (*start == ' ')
+                start++;
+            if (*start && n < max)
+                parts[n++] = start;
+            if (last)
+                break;
+            start = c + 1;
+        }
+    }
+    return n;
+}
+
+static void parse_spec(Interp *I, BiSpec *sp, const Builtin *bi, char **buf)
+{
+    sp->bi = bi;
+    size_t len = strlen(bi->sig);
+    char *s = *buf;
+    memcpy(s, bi->sig, len + 1);
+    *buf += len + 1;
+    char *parts[BI_MAXPARAMS + 2];
+    int n = split_sig(s, parts, BI_MAXPARAMS + 2);
+    if (n && strncmp(parts[n - 1], "{}", 2) == 0) {
+        sp->block = parts[n - 1][2] == '?' ? 1 : 2;
+        n--;
+    }
+    if (n && strcmp(parts[n - 1], "...") == 0) {
+        sp->variadic = true;
+        n--;
+    }
+    sp->params = calloc((size_t)(n ? n : 1), sizeof(BiParam));
+    sp->n = n;
+    for (int i = 0; i < n && sp->params; i++)
+        parse_param(I, &sp->params[i], parts[i]);
+}
+
+/* {====== Registry ======} */
+
+void bi_registry_init(Interp *I)
+{
+    BiRegistry *r = calloc(1, sizeof *r);
+    if (!r)
+        return;
+    size_t nfn = 0, nconst = 0, siglen = 0;
+    for (const BiDomain *d = domains; d->name; d++) {
+        for (const Builtin *b = d->fns; b->name; b++, nfn++)
+            siglen += strlen(b->sig) + 1;
+        for (const BiConst *c = d->consts; c->name; c++)
+            nconst++;
+    }
+    r->hash_size = 1024;
+    while ((size_t)r->hash_size < 2 * (nfn + nconst))
+        r->hash_size *= 2;
+    r->specs = calloc(nfn, sizeof(BiSpec));
+    r->fn_hash = calloc((size_t)r->hash_size, sizeof(void *));
+    r->c_hash = calloc((size_t)r->hash_size, sizeof(void *));
+    r->sigbuf = malloc(siglen + 1);
+    if (!r->specs || !r->fn_hash || !r->c_hash || !r->sigbuf) {
+        I->reg = r;
+        bi_registry_free(I);
+        return;
+    }
+    I->reg = r;
+    for (const BiDomain *d = domains; d->name; d++)
+        for (const BiConst *c = d->consts; c->name; c++)
+            hash_put((void **)r->c_hash, r->hash_size, c->name, (void *)c, const_key);
+    char *buf = r->sigbuf;
+    for (const BiDomain *d = domains; d->name; d++)
+        for (const Builtin *b = d->fns; b->name; b++) {
+            BiSpec *sp = &r->specs[r->nspecs++];
+            parse_spec(I, sp, b, &buf);
+            hash_put((void **)r->fn_hash, r->hash_size, b->name, sp, spec_key);
+        }
+}
+
+void bi_registry_free(Interp *I)
+{
+    BiRegistry *r = I->reg;
+    if (!r)
+        return;
+    for (int i = 0; r->specs && i < r->nspecs; i++)
+        free(r->specs[i].params);
+    free(r->specs);
+    free(r->fn_hash);
+    free(r->c_hash);
+    free(r->sigbuf);
+    free(r);
+    I->reg = NULL;
+}
+
+static const BiSpec *spec_of(Interp *I, const char *name)
+{
+    return hash_get((const void *const *)I->reg->fn_hash, I->reg->hash_size, name, spec_key);
+}
+
+const Builtin *bi_lookup(Interp *I, const char *name)
+{
+    const BiSpec *sp = spec_of(I, name);
+    return sp ? sp->bi : NULL;
+}
+
+const BiConst *bi_lookup_const(Interp *I, const char *name)
+{
+    return hash_get((const void *const *)I->reg->c_hash, I->reg->hash_size, name, const_key);
+}
+
+void bi_suggest_names(Interp *I, void (*fn)(void *, const char *), void *ud)
+{
+    for (const BiDomain *d = domains; d->name; d++) {
+        for (const Builtin *b = d->fns; b->name; b++)
+            fn(ud, b->name);
+        for (const BiConst *c = d->consts; c->name; c++)
+            fn(ud, c->name);
+    }
+    (void)I;
+}
+
+/* {====== Argument checks ======} */
+
+static void type_list(char *buf, size_t cap, uint32_t types)
+{
+    static const struct {
+        uint32_t bit;
+        const char *name;
+    } names[] = {{T_NUM | T_INT, "number"}, {T_STR, "string"}, {T_BOOL, "boolean"},
+                 {T_COLOR, "color"}, {T_POINT, "point"}, {T_POINT3, "3D point"},
+                 {T_LIST, "list"}, {T_SEQ, "list"}, {T_XFORM, "transform"}, {T_FN, "function"},
+                 {T_IMAGE, "image"}, {T_NATIVE, "object"}, {T_NIL, "nil"}};
+    buf[0] = 0;
+    int k = 0;
+    for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
+        if (!(types & names[i].bit) || (names[i].bit == T_SEQ && (types & T_LIST)))
+            continue;
+        size_t n = strlen(buf);
+        snprintf(buf + n, cap - n, "%s%s", k++ ? " or " : "", names[i].name);
+    }
+}
+
+static void arg_label(char *buf, size_t cap, BiArgs *a, int i, const BiSpec *sp)
+{
+    const Ast *node = a->node[i];
+    if (node && node->kind == AST_NAMED)
+        snprintf(buf, cap, "'%s'", sp->params[i].name);
+    else
+        snprintf(buf, cap, "#%d", i + 1);
+}
+
+void bi_arg_error(Interp *I, BiArgs *a, int i, const char *fmt, ...)
+{
+    char msg[300], label[64];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    const BiSpec *sp = spec_of(I, I->cur_bi->name);
+    arg_label(label, sizeof label, a, i, sp);
+    interp_raise(I, 70, a->node[i] ? a->node[i] : a->call, "bad argument %s to '%s' (%s)", label,
+                 I->cur_bi->name, msg);
+}
+
+void bi_error(Interp *I, const char *fmt, ...)
+{
+    char msg[400];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    interp_raise(I, 70, NULL, "%s: %s", I->cur_bi ? I->cur_bi->name : "?", msg);
+}
+
+double bi_to_int(double x)
+{
+    double r = round(x);
+    if (fabs(x - r) < 1e-9)
+        return r;
+    return trunc(x);
+}
+
+static bool is_nums(const Value *v, int n, int want)
+{
+    if (n != want)
+        return false;
+    for (int i = 0; i < n; i++)
+        if (v[i].type != VAL_NUM)
+            return false;
+    return true;
+}
+
+static bool is_point(Value v, int dim)
+{
+    if (val_is(v, OBJ_TUPLE))
+        return is_nums(AS_TUPLE(v)->items, AS_TUPLE(v)->len, dim);
+    if (val_is(v, OBJ_LIST))
+        return is_nums(AS_LIST(v)->items, AS_LIST(v)->len, dim);
+    return false;
+}
+
+static const uint8_t default_ega[16] = {0, 1, 2, 3, 4, 5, 20, 7, 56, 57, 58, 59, 60, 61, 62, 63};
+
+/* Does v fit the type set? Converts in place where a conversion is defined. */
+static bool fits(Value *v, uint32_t t)
+{
+    switch (v->type) {
+    case VAL_NUM:
+        if (t & (T_NUM | T_INT))
+            return true;
+        if ((t & T_COLOR) && v->as.num >= 0 && v->as.num == floor(v->as.num) &&
+            v->as.num < 1e9) {
+            int idx = (int)v->as.num & 15; /* 4 bit planes: BGI colours wrap */
+            uint8_t rgb[3];
+            rs_ega_rgb(default_ega[idx], rgb);
+            Color c = {rgb[0], rgb[1], rgb[2], 255, (uint8_t)idx};
+            *v = val_color(c);
+            return true;
+        }
+        return false;
+    case VAL_NIL: return (t & T_NIL) != 0;
+    case VAL_BOOL: return (t & T_BOOL) != 0;
+    case VAL_COLOR: return (t & T_COLOR) != 0;
+    default: break;
+    }
+    switch (v->as.obj->type) {
+    case OBJ_STR: return (t & T_STR) != 0;
+    case OBJ_LIST:
+        return (t & (T_LIST | T_SEQ)) || ((t & T_POINT) && is_point(*v, 2)) ||
+               ((t & T_POINT3) && is_point(*v, 3));
+    case OBJ_TUPLE:
+        return (t & T_SEQ) || ((t & T_POINT) && is_point(*v, 2)) ||
+               ((t & T_POINT3) && is_point(*v, 3));
+    case OBJ_XFORM: return (t & T_XFORM) != 0;
+    case OBJ_FN:
+    case OBJ_BUILTIN: return (t & T_FN) != 0;
+    case OBJ_NATIVE:
+        return (t & T_NATIVE) ||
+               ((t & T_IMAGE) && strcmp(AS_NATIVE(*v)->kind->name, "image") == 0);
+    default: return false;
+    }
+}
+
+static void check_type(Interp *I, BiArgs *a, int i, const BiParam *p)
+{
+    Value *v = &a->v[i];
+    if (p->types == T_ANY || fits(v, p->types)) {
+        if ((p->types & T_INT) && !(p->types & T_NUM) && v->type == VAL_NUM) {
+            if (isnan(v->as.num))
+                bi_arg_error(I, a, i, "number expected, got nan");
+            v->as.num = bi_to_int(v->as.num);
+        }
+        return;
+    }
+    char want[160];
+    type_list(want, sizeof want, p->types);
+    bi_arg_error(I, a, i, "%s expected, got %s", want, val_type_name(*v));
+}
+
+static Value default_value(Interp *I, const BiParam *p)
+{
+    switch (p->dkind) {
+    case DK_NUM: return val_num(p->dnum);
+    case DK_STR: return val_cstr(I, p->dstr);
+    case DK_BOOL: return val_bool(p->dnum != 0);
+    case DK_CONST: return p->dval;
+    default: return val_nil();
+    }
+}
+
+static int find_param(const BiSpec *sp, const char *name)
+{
+    for (int i = 0; i < sp->n; i++)
+        if (strcmp(sp->params[i].name, name) == 0)
+            return i;
+    return -1;
+}
+
+_Noreturn static void unknown_named(Interp *I, const BiSpec *sp, const Ast *node)
+{
+    char names[300] = "";
+    for (int i = 0; i < sp->n; i++) {
+        size_t n = strlen(names);
+        snprintf(names + n, sizeof names - n, "%s%s", i ? ", " : "", sp->params[i].name);
+    }
+    interp_raise(I, 70, node, "unknown argument '%s' to '%s' (it takes: %s)", node->str,
+                 sp->bi->name, sp->n ? names : "no named arguments");
+}
+
+/* Place evaluated arguments into a->v by position or name. */
+static void place_args(Interp *I, const BiSpec *sp, BiArgs *a, Value *args, const Ast **nodes,
+                       int nargs)
+{
+    for (int i = 0; i < nargs; i++) {
+        const Ast *node = nodes ? nodes[i] : NULL;
+        int p = i;
+        if (node && node->kind == AST_NAMED) {
+            p = find_param(sp, node->str);
+            if (p < 0)
+                unknown_named(I, sp, node);
+            if (a->given[p])
+                interp_raise(I, 70, node, "argument '%s' to '%s' given twice", node->str,
+                             sp->bi->name);
+        } else if (p >= sp->n) {
+            if (sp->variadic) {
+                if (!a->rest) {
+                    a->rest = &args[i];
+                    a->rest_node = nodes ? &nodes[i] : NULL;
+                }
+                a->nrest++;
+                continue;
+            }
+            interp_raise(I, 70, node ? node : a->call,
+                         "too many arguments to '%s' (expected at most %d, got %d)", sp->bi->name,
+                         sp->n, nargs);
+        }
+        a->v[p] = args[i];
+        a->given[p] = true;
+        a->node[p] = node;
+    }
+}
+
+static void fill_and_check(Interp *I, const BiSpec *sp, BiArgs *a)
+{
+    for (int i = 0; i < sp->n; i++) {
+        const BiParam *p = &sp->params[i];
+        if (a->given[i]) {
+            check_type(I, a, i, p);
+            continue;
+        }
+        if (p->flags & PF_DEFAULT)
+            a->v[i] = default_value(I, p);
+        else if (p->flags & PF_OPTIONAL)
+            a->v[i] = val_nil();
+        else {
+            char want[160];
+            type_list(want, sizeof want, p->types);
+            bi_arg_error(I, a, i, "%s expected, got no value", want);
+        }
+    }
+}
+
+Value bi_call(Interp *I, const Builtin *bi, const Ast *call, Value *args, const Ast **nodes,
+              int nargs, const Ast *block)
+{
+    const BiSpec *sp = spec_of(I, bi->name);
+    BiArgs a;
+    a.n = sp->n;
+    memset(a.given, 0, sizeof a.given);
+    memset(a.node, 0, sizeof a.node);
+    a.rest = NULL;
+    a.rest_node = NULL;
+    a.nrest = 0;
+    a.block = block;
+    a.call = call;
+    const Ast *old_call = I->cur_call;
+    const Builtin *old_bi = I->cur_bi;
+    I->cur_call = call;
+    I->cur_bi = bi;
+    if (block && !sp->block)
+        interp_raise(I, 70, block, "'%s' does not take a { ... } block", bi->name);
+    if (!block && sp->block == 2)
+        interp_raise(I, 70, call, "'%s' needs a { ... } block after the call", bi->name);
+    place_args(I, sp, &a, args, nodes, nargs);
+    fill_and_check(I, sp, &a);
+    Value r = bi->fn(I, &a);
+    I->cur_call = old_call;
+    I->cur_bi = old_bi;
+    return r;
+}
+
+/* {====== Accessors ======} */
+
+double bi_num(BiArgs *a, int i)
+{
+    Value v = a->v[i];
+    return v.type == VAL_NUM ? v.as.num : v.type == VAL_COLOR ? v.as.color.index : 0;
+}
+
+int bi_int(Interp *I, BiArgs *a, int i)
+{
+    double d = bi_num(a, i);
+    if (!(d >= -1e9 && d <= 1e9))
+        bi_arg_error(I, a, i, "number out of range, got %g", d);
+    return (int)d;
+}
+
+const char *bi_str(BiArgs *a, int i)
+{
+    return val_is(a->v[i], OBJ_STR) ? AS_STR(a->v[i])->chars : "";
+}
+
+bool bi_bool(BiArgs *a, int i)
+{
+    return val_truthy(a->v[i]) && !(a->v[i].type == VAL_NUM && a->v[i].as.num == 0);
+}
+
+Color bi_color(BiArgs *a, int i)
+{
+    return a->v[i].as.color;
+}
+
+void bi_point(BiArgs *a, int i, double *x, double *y)
+{
+    Value v = a->v[i];
+    const Value *it = val_is(v, OBJ_TUPLE) ? AS_TUPLE(v)->items : AS_LIST(v)->items;
+    *x = it[0].as.num;
+    *y = it[1].as.num;
+}
+
+int bi_run_block(Interp *I, BiArgs *a)
+{
+    const Ast *call = I->cur_call;
+    const Builtin *bi = I->cur_bi;
+    I->cur_call = NULL;
+    I->cur_bi = NULL;
+    int st = ev_exec_block(I, a->block);
+    I->cur_call = call;
+    I->cur_bi = bi;
+    return st;
+}
+
+/* {====== Reference ======} */
+
+static void write_entry(FILE *f, const Builtin *b, bool md)
+{
+    if (md)
+        fprintf(f, "- `%s(%s)` — %s\n", b->name, b->sig, b->doc);
+    else
+        fprintf(f, "  %s(%s)\n      %s\n", b->name, b->sig, b->doc);
+}
+
+static void write_consts(FILE *f, const BiConst *c, bool md)
+{
+    const char *group = NULL;
+    for (; c->name; c++) {
+        if (!group || strcmp(group, c->doc) != 0) {
+            group = c->doc;
+            fprintf(f, md ? "\n%s: " : "\n  %s: ", group);
+        } else {
+            fputs(", ", f);
+        }
+        fprintf(f, md ? "`%s`" : "%s", c->name);
+    }
+    fputs("\n", f);
+}
+
+void bi_write_reference(Interp *I, FILE *f, bool md)
+{
+    (void)I;
+    if (md)
+        fputs("# gfxlab builtins\n\nGenerated by `gfxlab --list-builtins --markdown` from the "
+              "builtin tables; do not edit by hand.\n\nSignatures read `name:type=default`; "
+              "`type?` is optional, `...` takes more arguments, `{}` means the call takes a "
+              "block.\n",
+              f);
+    for (const BiDomain *d = domains; d->name; d++) {
+        fprintf(f, md ? "\n## %s\n\n" : "\n%s\n", d->name);
+        for (const Builtin *b = d->fns; b->name; b++)
+            write_entry(f, b, md);
+        if (d->consts[0].name) {
+            fputs(md ? "\n### Constants\n" : "\n Constants:", f);
+            write_consts(f, d->consts, md);
+        }
+    }
+}

@@ -1,0 +1,136 @@
+#ifndef GFX_BUILTINS_H
+#define GFX_BUILTINS_H
+/*
+ * builtins: builtin functions and constants, declared in tables.
+ *
+ * A builtin is one C function and one table row:
+ *     {"circle", bi_circle, "x:num, y:num, r:num", "Draw a circle outline."}
+ * The signature string is the single source of truth for arity, argument
+ * types, names (for named arguments: `camera(eye: (4,3,6))`), defaults
+ * (`color:color=WHITE`) and trailing blocks (`{}` required, `{}?` optional),
+ * for the argument checks, for `gfxlab --list-builtins` and for
+ * docs/builtins.md. Types: num, int (a number converted as C converts to
+ * int), str, bool, color, point, point3, list, seq (list or point), xform,
+ * fn, image, any, and unions such as num|point; `...` at the end takes any
+ * number of further arguments of any type.
+ *
+ * Each domain (core, draw, 3d, image, anim, io) registers one table of
+ * functions and one of constants from its bi_*.c file.
+ */
+#include "interp.h"
+#include "value.h"
+
+#include <stdbool.h>
+
+enum { BI_MAXPARAMS = 24 };
+
+/* Parameter types (a bit set). */
+enum {
+    T_NUM = 1 << 0, T_INT = 1 << 1, T_STR = 1 << 2, T_BOOL = 1 << 3, T_COLOR = 1 << 4,
+    T_LIST = 1 << 5, T_POINT = 1 << 6, T_POINT3 = 1 << 7, T_XFORM = 1 << 8, T_FN = 1 << 9,
+    T_IMAGE = 1 << 10, T_NIL = 1 << 11, T_SEQ = 1 << 12, T_NATIVE = 1 << 13,
+    T_ANY = 0xFFFFF
+};
+
+/* The checked arguments of one call, in parameter order. */
+typedef struct BiArgs {
+    int n;                            /* parameters in the signature */
+    Value v[BI_MAXPARAMS];            /* argument or default (nil if optional, no default) */
+    bool given[BI_MAXPARAMS];         /* passed by the caller */
+    const Ast *node[BI_MAXPARAMS];    /* the argument's expression (for error spans) */
+    Value *rest;                      /* extra arguments of a `...` signature */
+    const Ast **rest_node;
+    int nrest;
+    const Ast *block;                 /* trailing { block } or NULL */
+    const Ast *call;                  /* the whole call */
+} BiArgs;
+
+typedef Value (*BiFn)(Interp *I, BiArgs *a);
+
+typedef struct Builtin {
+    const char *name;
+    BiFn fn;
+    const char *sig;                  /* "x:num, y:num, r:num=10, ..." */
+    const char *doc;                  /* one line */
+} Builtin;
+
+typedef struct BiConst {
+    const char *name;
+    Value value;
+    const char *doc;                  /* group name shown in the docs */
+} BiConst;
+
+/* {====== Registry ======} */
+
+/* Build the name tables (called by interp_new). */
+void bi_registry_init(Interp *I);
+void bi_registry_free(Interp *I);
+
+/* The builtin or constant called name, or NULL. */
+const Builtin *bi_lookup(Interp *I, const char *name);
+const BiConst *bi_lookup_const(Interp *I, const char *name);
+
+/* Call a builtin with evaluated arguments (args[i] from nodes[i]; named
+ * arguments are AST_NAMED nodes whose value is args[i]). */
+Value bi_call(Interp *I, const Builtin *bi, const Ast *call, Value *args, const Ast **nodes,
+              int nargs, const Ast *block);
+
+/* Print the reference (markdown when md is true) to f. */
+void bi_write_reference(Interp *I, FILE *f, bool md);
+
+/* Every table, NULL-terminated lists (defined by each bi_*.c). */
+extern const Builtin bi_core_table[];
+extern const BiConst bi_core_consts[];
+extern const Builtin bi_canvas_table[];
+extern const BiConst bi_canvas_consts[];
+
+/* {====== Helpers for builtin bodies ======} */
+
+/* Raise "bad argument #i to 'name' (msg)" at argument i (0-based). */
+_Noreturn void bi_arg_error(Interp *I, BiArgs *a, int i, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+/* Raise "name: msg" at the call. */
+_Noreturn void bi_error(Interp *I, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* Accessors for checked arguments. */
+double bi_num(BiArgs *a, int i);
+int bi_int(Interp *I, BiArgs *a, int i);          /* range-checked to +-1e9 */
+const char *bi_str(BiArgs *a, int i);
+bool bi_bool(BiArgs *a, int i);
+Color bi_color(BiArgs *a, int i);
+void bi_point(BiArgs *a, int i, double *x, double *y);
+
+/* C's double -> int conversion (toward zero) after snapping values within
+ * 1e-9 of an integer, so 49.99999999999999 counts as 50. */
+double bi_to_int(double x);
+
+/* Run the call's trailing block in the caller's scope. Returns the exit
+ * status (EV_NORMAL, EV_BREAK, EV_CONTINUE, EV_RETURN). */
+int bi_run_block(Interp *I, BiArgs *a);
+
+/* Write the composite of the document to a resolved path as PNG. */
+int bi_save_png(Interp *I, const char *path);
+
+/* Field access v.name (points, colours, natives). */
+Value bi_field(Interp *I, Value v, const char *name, const Ast *at);
+
+/* Offer every builtin and constant name to fn (for "did you mean"). */
+void bi_suggest_names(Interp *I, void (*fn)(void *, const char *), void *ud);
+
+/* Readable form of a native value (images etc.). */
+void bi_format_native(StrBuf *b, Value v);
+
+/* Resolve a relative path for reading (script dir) or writing (out dir)
+ * into buf. */
+void bi_path_in(Interp *I, const char *path, char *buf, size_t cap);
+void bi_path_out(Interp *I, const char *path, char *buf, size_t cap);
+
+#endif

@@ -1,0 +1,26 @@
+#ifndef GFX_DIAG_H
+#define GFX_DIAG_H
+/*
+ * diag: the one printer of diagnostics. Every syntax, runtime, limit and I/O
+ * error goes through diag_print, which writes
+ *     file:line:col: error: message
+ *        12 | the source line
+ *           |     ^~~~
+ * and, for errors inside functions, one "in f(), called at file:line:col"
+ * line per frame (innermost first, at most 8).
+ */
+#include "interp.h"
+
+#include <stdio.h>
+
+/* Print the interpreter's last error to f. */
+void diag_print(FILE *f, const ErrorInfo *e);
+
+/* Print "gfxlab: error: message" for errors without a location (usage, I/O). */
+void diag_plain(FILE *f, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+#endif

@@ -1,0 +1,520 @@
+/* interp: state, error boundary, allocation funnel, GC and limits. */
+#include "interp.h"
+
+#include "builtins.h"
+#include "eval.h"
+#include "parse.h"
+#include "resolve.h"
+
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+/* {====== Memory ======} */
+
+void *interp_alloc(Interp *I, void *p, size_t osize, size_t nsize)
+{
+    if (nsize == 0) {
+        free(p);
+        I->mem_used -= osize;
+        return NULL;
+    }
+    I->alloc_count++;
+    if (I->fail_at && I->alloc_count == I->fail_at)
+        return NULL;
+    if (nsize > osize && nsize - osize > I->lim.max_memory - I->mem_used)
+        return NULL;
+    void *q = realloc(p, nsize);
+    if (!q)
+        return NULL;
+    I->mem_used = I->mem_used - osize + nsize;
+    if (I->mem_used > I->mem_peak)
+        I->mem_peak = I->mem_used;
+    return q;
+}
+
+_Noreturn static void out_of_memory(Interp *I, size_t n)
+{
+    if (I->mem_used + n > I->lim.max_memory)
+        interp_raise(I, 70, NULL, "out of memory: the script needs more than the %zu MiB limit "
+                     "(raise it with --max-memory)", I->lim.max_memory >> 20);
+    interp_raise(I, 70, NULL, "out of memory");
+}
+
+void *gfx_realloc(Interp *I, void *p, size_t osize, size_t nsize)
+{
+    void *q = interp_alloc(I, p, osize, nsize);
+    if (!q && nsize)
+        out_of_memory(I, nsize);
+    return q;
+}
+
+void *gfx_alloc(Interp *I, size_t n)
+{
+    return gfx_realloc(I, NULL, 0, n ? n : 1);
+}
+
+void gfx_free(Interp *I, void *p, size_t n)
+{
+    if (p)
+        interp_alloc(I, p, n, 0);
+}
+
+Obj *gfx_new_obj(Interp *I, ObjType t, size_t n)
+{
+    Obj *o = gfx_alloc(I, n);
+    o->type = (uint8_t)t;
+    o->marked = 0;
+    o->size = n;
+    o->next = I->objects;
+    I->objects = o;
+    I->gc_bytes += n;
+    return o;
+}
+
+/* The runtime's allocator hook: the same funnel and limit. */
+static void *rs_alloc_hook(void *ud, void *p, size_t osize, size_t nsize)
+{
+    return interp_alloc(ud, p, osize, nsize);
+}
+
+/* The runtime's work hook: pixels and triangles count as steps. */
+static int rs_tick_hook(void *ud, uint64_t work)
+{
+    Interp *I = ud;
+    I->steps += work / 64;
+    if (I->steps >= I->lim.max_steps)
+        return 1;
+    return I->deadline > 0 && interp_now() > I->deadline;
+}
+
+/* {====== GC ======} */
+
+static void mark_value(Interp *I, Value v);
+
+static void mark_values(Interp *I, const Value *v, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        mark_value(I, v[i]);
+}
+
+static void mark_value(Interp *I, Value v)
+{
+    if (v.type != VAL_OBJ || v.as.obj->marked)
+        return;
+    Obj *o = v.as.obj;
+    o->marked = 1;
+    switch (o->type) {
+    case OBJ_LIST: mark_values(I, AS_LIST(v)->items, (size_t)AS_LIST(v)->len); break;
+    case OBJ_TUPLE: mark_values(I, AS_TUPLE(v)->items, (size_t)AS_TUPLE(v)->len); break;
+    case OBJ_NATIVE:
+        if (AS_NATIVE(v)->kind->mark)
+            AS_NATIVE(v)->kind->mark(I, AS_NATIVE(v)->data);
+        break;
+    default: break;
+    }
+}
+
+/* Let native kinds mark the values they hold. */
+void interp_mark(Interp *I, Value v)
+{
+    mark_value(I, v);
+}
+
+static void free_obj(Interp *I, Obj *o)
+{
+    if (o->type == OBJ_LIST)
+        gfx_free(I, ((ObjList *)o)->items, sizeof(Value) * (size_t)((ObjList *)o)->cap);
+    if (o->type == OBJ_NATIVE && ((ObjNative *)o)->kind->free)
+        ((ObjNative *)o)->kind->free(I, ((ObjNative *)o)->data);
+    size_t size = o->type == OBJ_NATIVE ? sizeof(ObjNative) : o->size;
+    gfx_free(I, o, size);
+}
+
+void interp_gc(Interp *I)
+{
+    mark_values(I, I->stack, I->sp);
+    for (int i = 0; i < I->nglobals; i++)
+        mark_value(I, I->globals[i].value);
+    mark_value(I, I->ret);
+    size_t live = 0;
+    Obj **link = &I->objects;
+    while (*link) {
+        Obj *o = *link;
+        if (o->marked) {
+            o->marked = 0;
+            live += o->size;
+            link = &o->next;
+        } else {
+            *link = o->next;
+            free_obj(I, o);
+        }
+    }
+    I->gc_bytes = 0;
+    I->gc_threshold = live * 2 > ((size_t)4 << 20) ? live * 2 : ((size_t)4 << 20);
+}
+
+void interp_gc_maybe(Interp *I)
+{
+    if (I->gc_bytes > I->gc_threshold)
+        interp_gc(I);
+}
+
+/* {====== Value stack ======} */
+
+void interp_reserve(Interp *I, size_t n)
+{
+    if (I->sp + n <= I->cap)
+        return;
+    size_t ncap = I->cap ? I->cap : 256;
+    while (ncap < I->sp + n)
+        ncap *= 2;
+    if (ncap > ((size_t)1 << 24))
+        interp_raise(I, 70, NULL, "stack overflow: too many values on the stack");
+    I->stack = gfx_realloc(I, I->stack, sizeof(Value) * I->cap, sizeof(Value) * ncap);
+    I->cap = ncap;
+}
+
+void interp_push(Interp *I, Value v)
+{
+    if (I->sp == I->cap)
+        interp_reserve(I, 1);
+    I->stack[I->sp++] = v;
+}
+
+/* {====== Errors ======} */
+
+int interp_pcall(Interp *I, void (*fn)(Interp *, void *), void *ud)
+{
+    ErrJmp j;
+    j.prev = I->jmp;
+    size_t sp = I->sp, fp = I->fp;
+    int depth = I->depth, nframes = I->nframes, ngstack = I->ngstack;
+    const Source *src = I->cur_src;
+    I->jmp = &j;
+    if (setjmp(j.buf) == 0) {
+        fn(I, ud);
+        I->jmp = j.prev;
+        return 0;
+    }
+    I->jmp = j.prev;
+    I->sp = sp;
+    I->fp = fp;
+    I->depth = depth;
+    I->nframes = nframes;
+    I->cur_src = src;
+    I->cur_call = NULL;
+    I->cur_bi = NULL;
+    I->pending = 0;
+    if (I->ngstack > ngstack) {
+        I->gs = I->gstack[ngstack];
+        I->ngstack = ngstack;
+    }
+    I->rs.stopped = 0;
+    return I->err.code ? I->err.code : 70;
+}
+
+static bool same_frame(const TraceFrame *a, const TraceFrame *b)
+{
+    return a->fn == b->fn && a->src == b->src && a->loc.first_line == b->loc.first_line &&
+           a->loc.first_column == b->loc.first_column;
+}
+
+/* Innermost frames first; runs of identical frames (deep recursion) are
+ * folded into one entry with a repeat count. */
+static void capture_trace(Interp *I)
+{
+    ErrorInfo *e = &I->err;
+    e->ntrace = 0;
+    e->trace_total = 0;
+    int covered = 0;
+    for (int i = I->nframes - 1; i >= 0; i--) {
+        TraceFrame *last = e->ntrace ? &e->trace[e->ntrace - 1] : NULL;
+        if (last && same_frame(last, &I->frames[i])) {
+            last->repeat++;
+            covered++;
+        } else if (e->ntrace < 8) {
+            e->trace[e->ntrace] = I->frames[i];
+            e->trace[e->ntrace++].repeat = 1;
+            covered++;
+        }
+    }
+    e->trace_total = I->nframes - covered;
+}
+
+void interp_raise_loc(Interp *I, int code, const Source *src, SrcLoc loc, const char *msg)
+{
+    I->err.code = code;
+    I->err.src = src;
+    I->err.loc = loc;
+    snprintf(I->err.msg, sizeof I->err.msg, "%s", msg);
+    capture_trace(I);
+    if (!I->jmp)
+        abort(); /* a raise outside interp_pcall is a bug in the interpreter */
+    longjmp(I->jmp->buf, 1);
+}
+
+void interp_raise(Interp *I, int code, const Ast *at, const char *fmt, ...)
+{
+    char msg[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    if (!at)
+        at = I->cur_call ? I->cur_call : I->cur_stmt;
+    SrcLoc loc = at ? at->loc : (SrcLoc){0, 0, 0, 0};
+    interp_raise_loc(I, code, at ? I->cur_src : NULL, loc, msg);
+}
+
+void interp_rs_fail(Interp *I, int rc)
+{
+    if (rc == RS_STOP || I->rs.stopped) {
+        I->rs.stopped = 0;
+        interp_steps(I, 0); /* raises the limit that was reached */
+        interp_raise(I, 70, NULL, "step limit of %llu reached (raise it with --max-steps)",
+                     (unsigned long long)I->lim.max_steps);
+    }
+    if (I->cur_bi)
+        interp_raise(I, 70, NULL, "%s: %s", I->cur_bi->name, I->rs.err);
+    interp_raise(I, 70, NULL, "%s", I->rs.err);
+}
+
+/* {====== Limits ======} */
+
+double interp_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+void interp_steps(Interp *I, uint64_t n)
+{
+    I->steps += n;
+    if (I->steps >= I->lim.max_steps)
+        interp_raise(I, 70, NULL, "step limit of %llu reached (raise it with --max-steps)",
+                     (unsigned long long)I->lim.max_steps);
+    if (I->deadline > 0 && interp_now() > I->deadline)
+        interp_raise(I, 70, NULL, "time limit of %g seconds reached (raise it with --max-time)",
+                     I->lim.max_seconds);
+    uint64_t next = I->steps + 65536;
+    I->next_check = next < I->lim.max_steps ? next : I->lim.max_steps;
+}
+
+/* {====== Life cycle ======} */
+
+static void set_limits(Interp *I, const Limits *lim)
+{
+    Limits l = lim ? *lim : (Limits){0};
+    if (!l.max_steps)
+        l.max_steps = GFX_DEFAULT_STEPS;
+    if (l.max_depth <= 0)
+        l.max_depth = GFX_DEFAULT_DEPTH;
+    if (l.max_depth > GFX_MAX_DEPTH)
+        l.max_depth = GFX_MAX_DEPTH;
+    if (!l.max_memory)
+        l.max_memory = GFX_DEFAULT_MEMORY;
+    if (l.max_side <= 0 || l.max_side > RS_MAX_SIDE)
+        l.max_side = RS_MAX_SIDE;
+    if (!l.max_pixel_bytes || l.max_pixel_bytes > RS_MAX_BYTES)
+        l.max_pixel_bytes = RS_MAX_BYTES;
+    I->lim = l;
+    I->next_check = 65536 < l.max_steps ? 65536 : l.max_steps;
+}
+
+static void identity(double *m, int n)
+{
+    for (int i = 0; i < n * n; i++)
+        m[i] = (i % (n + 1)) == 0 ? 1 : 0;
+}
+
+static void gstate_init(GState *gs)
+{
+    Color white = {255, 255, 255, 255, 15};
+    gs->color = white;
+    gs->fill = white;
+    identity(gs->xf, 3);
+    identity(gs->xf3, 4);
+}
+
+Interp *interp_new(const Limits *lim)
+{
+    Interp *I = calloc(1, sizeof *I);
+    if (!I)
+        return NULL;
+    set_limits(I, lim);
+    I->gc_threshold = (size_t)4 << 20;
+    I->out = stdout;
+    I->out_dir = strdup("");
+    I->script_dir = strdup("");
+    rs_ctx_init(&I->rs);
+    I->rs.alloc = rs_alloc_hook;
+    I->rs.alloc_ud = I;
+    I->rs.tick = rs_tick_hook;
+    I->rs.tick_ud = I;
+    I->doc_w = 640;
+    I->doc_h = 480;
+    I->rng[0] = 0x9E3779B97F4A7C15ull;
+    I->rng[1] = 0xD1B54A32D192ED03ull;
+    gstate_init(&I->gs);
+    I->ret = val_nil();
+    if (lim && lim->max_seconds > 0)
+        I->deadline = interp_now() + lim->max_seconds;
+    bi_registry_init(I);
+    if (!I->out_dir || !I->script_dir || !I->reg) {
+        interp_free(I);
+        return NULL;
+    }
+    return I;
+}
+
+void interp_free(Interp *I)
+{
+    if (!I)
+        return;
+    I->sp = 0;
+    I->nglobals = 0;
+    I->ret = val_nil();
+    interp_gc(I); /* frees every object */
+    img_doc_free(&I->rs, I->doc);
+    bi_registry_free(I);
+    for (Source *s = I->sources; s;) {
+        Source *next = s->next;
+        ast_arena_free(s->arena);
+        free(s->name);
+        free(s->text);
+        free(s);
+        s = next;
+    }
+    gfx_free(I, I->stack, sizeof(Value) * I->cap);
+    gfx_free(I, I->globals, sizeof(Global) * (size_t)I->cap_globals);
+    gfx_free(I, I->frames, sizeof(TraceFrame) * (size_t)I->cap_frames);
+    gfx_free(I, I->gstack, sizeof(GState) * (size_t)I->cap_gstack);
+    sb_free(&I->scratch);
+    free(I->out_dir);
+    free(I->script_dir);
+    free(I);
+}
+
+StrBuf *interp_scratch(Interp *I)
+{
+    I->scratch.len = 0;
+    if (I->scratch.s)
+        I->scratch.s[0] = 0;
+    return &I->scratch;
+}
+
+ImgDoc *interp_doc(Interp *I)
+{
+    if (!I->doc) {
+        I->doc = img_doc_new(&I->rs, I->doc_w, I->doc_h);
+        if (!I->doc)
+            interp_rs_fail(I, RS_ERR);
+    }
+    I->touched = true;
+    return I->doc;
+}
+
+void interp_canvas(Interp *I, RsCanvas *c)
+{
+    img_doc_canvas(interp_doc(I), c);
+}
+
+/* {====== Running code ======} */
+
+static Source *add_source(Interp *I, const char *name, const char *src, size_t len)
+{
+    Source *s = calloc(1, sizeof *s);
+    if (!s)
+        return NULL;
+    s->name = strdup(name);
+    s->text = malloc(len + 1);
+    s->arena = ast_arena_new();
+    if (!s->name || !s->text || !s->arena) {
+        free(s->name);
+        free(s->text);
+        ast_arena_free(s->arena);
+        free(s);
+        return NULL;
+    }
+    memcpy(s->text, src, len);
+    s->text[len] = 0;
+    s->len = len;
+    s->next = I->sources;
+    I->sources = s;
+    return s;
+}
+
+typedef struct RunArgs {
+    Ast *root;
+    bool repl;
+    bool run;
+} RunArgs;
+
+static void run_protected(Interp *I, void *ud)
+{
+    RunArgs *ra = ud;
+    rv_resolve_chunk(I, ra->root);
+    if (ra->run)
+        ev_run_chunk(I, ra->root, ra->repl);
+}
+
+static int run_chunk(Interp *I, const char *name, const char *src, size_t len, bool repl,
+                     bool run)
+{
+    Source *s = add_source(I, name, src, len);
+    if (!s) {
+        I->err = (ErrorInfo){.code = 70};
+        snprintf(I->err.msg, sizeof I->err.msg, "out of memory");
+        return 70;
+    }
+    ParseResult pr;
+    gfx_parse(s->arena, s->text, s->len, &pr);
+    if (pr.failed) {
+        I->err = (ErrorInfo){.code = 65, .src = s, .loc = pr.diag.loc};
+        snprintf(I->err.msg, sizeof I->err.msg, "%s", pr.diag.msg);
+        return 65;
+    }
+    I->cur_src = s;
+    RunArgs ra = {pr.root, repl, run};
+    return interp_pcall(I, run_protected, &ra);
+}
+
+int interp_run(Interp *I, const char *name, const char *src, size_t len, bool repl)
+{
+    return run_chunk(I, name, src, len, repl, true);
+}
+
+int interp_check(Interp *I, const char *name, const char *src, size_t len)
+{
+    return run_chunk(I, name, src, len, false, false);
+}
+
+int interp_check_complete(Interp *I, const char *src, size_t len)
+{
+    AstArena *ar = ast_arena_new();
+    if (!ar)
+        return 0;
+    ParseResult pr;
+    gfx_parse(ar, src, len, &pr);
+    ast_arena_free(ar);
+    if (!pr.failed)
+        return 0;
+    if (pr.incomplete)
+        return -1;
+    (void)I;
+    return 65;
+}
+
+void interp_define(Interp *I, const char *name, Value v)
+{
+    /* the name must outlive the interpreter's globals: keep it in a source */
+    Source *s = add_source(I, "<-D>", name, strlen(name));
+    if (!s)
+        return;
+    int g = rv_global(I, s->text);
+    I->globals[g].value = v;
+    I->globals[g].from_cli = true;
+}

@@ -1,0 +1,231 @@
+#ifndef GFX_INTERP_H
+#define GFX_INTERP_H
+/*
+ * interp: the interpreter state, its limits, its one error boundary and its
+ * one allocation funnel.
+ *
+ * Every entry point takes an Interp *; there are no globals, so the CLI, the
+ * REPL and the tests can run several independent interpreters. Errors raised
+ * anywhere inside evaluation (ev_error, bi_error, out of memory, a limit)
+ * longjmp to the innermost interp_pcall; everything allocated before is
+ * reachable from the Interp (objects list, sources, value stack), so nothing
+ * leaks and the REPL can go on.
+ *
+ * Ownership: interp_new returns an owned interpreter; interp_free releases
+ * it with every object, source and image it holds.
+ */
+#include "ast.h"
+#include "canvas.h"
+#include "doc.h"
+#include "rs.h"
+#include "value.h"
+
+#include <setjmp.h>
+#include <stdbool.h>
+#include <stdio.h>
+
+/* Limits; 0 means "use the default". Graders lower them. */
+typedef struct Limits {
+    uint64_t max_steps;    /* statements + loop iterations + builtin work units */
+    int max_depth;         /* nested calls */
+    double max_seconds;    /* wall time, 0 = none */
+    size_t max_memory;     /* bytes of objects, images and buffers */
+    int max_side;          /* canvas / image side in pixels (hard cap 16384) */
+    size_t max_pixel_bytes;/* bytes of RGBA per canvas / image (hard cap 256 MiB) */
+} Limits;
+
+#define GFX_DEFAULT_STEPS 100000000ull
+#define GFX_DEFAULT_DEPTH 1000
+#define GFX_MAX_DEPTH 100000
+#define GFX_DEFAULT_MEMORY ((size_t)2048 << 20)
+
+/* A source text that was parsed (a script file, -e code, a REPL line). */
+typedef struct Source {
+    struct Source *next;
+    char *name;            /* "lab1.gfx", "<-e>", "<stdin>", "<repl>" */
+    char *text;            /* NUL-terminated copy */
+    size_t len;
+    AstArena *arena;       /* its AST */
+} Source;
+
+/* One frame of the call trace (for "in 'f' called at ..."). */
+typedef struct TraceFrame {
+    const char *fn;        /* callee name */
+    const Source *src;     /* where the call is */
+    SrcLoc loc;
+    int repeat;            /* in ErrorInfo: how many identical frames this stands for */
+} TraceFrame;
+
+/* The error being raised or last raised. */
+typedef struct ErrorInfo {
+    int code;              /* exit code class: 65 syntax, 70 runtime, 74 I/O */
+    const Source *src;     /* where (NULL if no location) */
+    SrcLoc loc;
+    char msg[512];
+    TraceFrame trace[8];   /* innermost first */
+    int ntrace;            /* frames stored */
+    int trace_total;       /* frames there were */
+} ErrorInfo;
+
+/* A protected-call boundary. */
+typedef struct ErrJmp {
+    struct ErrJmp *prev;
+    jmp_buf buf;
+} ErrJmp;
+
+/* The graphics state saved and restored by with / push / pop. */
+typedef struct GState {
+    Color color;           /* outline / pixel colour (setcolor, color) */
+    Color fill;            /* fill colour (setfillstyle, fill) */
+    double xf[9];          /* current 2D transform, row-major 3x3 */
+    double xf3[16];        /* current 3D model transform, row-major 4x4 */
+} GState;
+
+typedef struct Interp Interp;
+
+typedef struct Global {
+    const char *name;      /* interned in the interpreter's name table */
+    Value value;           /* VAL_UNDEF until assigned */
+    bool from_cli;         /* set by -D: a script's top-level let keeps it */
+} Global;
+
+struct Interp {
+    /* memory */
+    size_t mem_used;       /* bytes currently allocated through the funnel */
+    size_t mem_peak;
+    uint64_t alloc_count;  /* allocations so far (for fail-at-N tests) */
+    uint64_t fail_at;      /* make allocation number fail_at fail (0 = never) */
+    Obj *objects;          /* every live object */
+    size_t gc_bytes;       /* object bytes allocated since the last collection */
+    size_t gc_threshold;
+    /* value stack: frames and temporaries, all GC roots */
+    Value *stack;
+    size_t sp, cap, fp;
+    /* globals */
+    Global *globals;
+    int nglobals, cap_globals;
+    /* limits and counters */
+    Limits lim;
+    uint64_t steps;
+    uint64_t next_check;   /* steps value at which limits are checked next */
+    int depth;
+    double deadline;       /* monotonic seconds, 0 = none */
+    /* errors */
+    ErrJmp *jmp;
+    ErrorInfo err;
+    const Source *cur_src; /* source of the code being run */
+    TraceFrame *frames;    /* call stack (for traces) */
+    int nframes, cap_frames;
+    const Ast *cur_call;   /* the builtin call being run */
+    const Ast *cur_stmt;   /* the statement being run (default error span) */
+    const struct Builtin *cur_bi;
+    /* control flow */
+    Value ret;             /* value of the last return */
+    int pending;           /* exit status a block builtin did not consume */
+    /* sources */
+    Source *sources;
+    /* runtime */
+    RsCtx rs;              /* allocator and tick hooks into this interpreter */
+    ImgDoc *doc;           /* the document (created on first drawing use) */
+    int doc_w, doc_h;      /* size the document will get */
+    GState gs;             /* current graphics state */
+    GState *gstack;        /* push/pop and with stack */
+    int ngstack, cap_gstack;
+    /* output */
+    FILE *out;             /* print() goes here */
+    char *out_dir;         /* save() resolves relative paths here ("" = cwd) */
+    char *script_dir;      /* load() resolves relative paths here */
+    bool touched;          /* the canvas was created or drawn on */
+    bool saved;            /* save() wrote the canvas at least once */
+    int nsaved;            /* files written */
+    uint64_t rng[2];       /* random() state */
+    StrBuf scratch;        /* reusable text buffer (see interp_scratch) */
+    /* builtin registry (builtins.c) */
+    struct BiRegistry *reg;
+};
+
+/* {====== Life cycle ======} */
+
+Interp *interp_new(const Limits *lim);
+void interp_free(Interp *I);
+
+/* Parse and run src as a chunk named name. Returns 0 on success or the
+ * error class (65, 70, 74); the error is in I->err. repl: echo the value of
+ * a bare expression statement, keep going after errors. */
+int interp_run(Interp *I, const char *name, const char *src, size_t len, bool repl);
+
+/* Parse and resolve without running: 0 or 65 (error in I->err). */
+int interp_check(Interp *I, const char *name, const char *src, size_t len);
+
+/* Parse only: 0, 65 (error in I->err), or -1 if the input is incomplete. */
+int interp_check_complete(Interp *I, const char *src, size_t len);
+
+/* Define a global from -D name=value (value text parsed as a literal). */
+void interp_define(Interp *I, const char *name, Value v);
+
+/* {====== Errors ======} */
+
+/* Run fn(I, ud) protected: returns 0, or the error class if one was raised. */
+int interp_pcall(Interp *I, void (*fn)(Interp *, void *), void *ud);
+
+/* Raise an error at node `at` (NULL: no location) with class code. */
+_Noreturn void interp_raise(Interp *I, int code, const Ast *at, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+/* Raise at an explicit location. */
+_Noreturn void interp_raise_loc(Interp *I, int code, const Source *src, SrcLoc loc,
+                                const char *msg);
+
+/* {====== Memory (the funnel) ======} */
+
+void *interp_alloc(Interp *I, void *p, size_t osize, size_t nsize);
+
+/* Allocate / resize / free raw memory; raise "out of memory" on failure. */
+void *gfx_alloc(Interp *I, size_t n);
+void *gfx_realloc(Interp *I, void *p, size_t osize, size_t nsize);
+void gfx_free(Interp *I, void *p, size_t n);
+
+/* New object of type t and total size n, linked for the GC. */
+Obj *gfx_new_obj(Interp *I, ObjType t, size_t n);
+
+/* Collect garbage if enough was allocated; call only at safe points where
+ * every live value is on the stack, in a global or in the graphics state. */
+void interp_gc_maybe(Interp *I);
+
+/* Mark a value reachable (for NativeKind.mark hooks). */
+void interp_mark(Interp *I, Value v);
+void interp_gc(Interp *I);
+
+/* Push / pop the value stack (temporaries that must survive a GC). */
+void interp_push(Interp *I, Value v);
+static inline void interp_popn(Interp *I, size_t n) { I->sp -= n; }
+void interp_reserve(Interp *I, size_t n);
+
+/* The interpreter's scratch text buffer, emptied. Use it instead of a
+ * local StrBuf when an error may be raised before the text is consumed:
+ * it belongs to the interpreter, so a longjmp cannot leak it. Not
+ * reentrant: finish with it before evaluating anything. */
+StrBuf *interp_scratch(Interp *I);
+
+/* {====== Limits ======} */
+
+/* Count n steps; raise when a step or time limit is reached. */
+void interp_steps(Interp *I, uint64_t n);
+
+/* Seconds on a monotonic clock. */
+double interp_now(void);
+
+/* Raise the runtime's failure (ctx->err) as a builtin error; RS_STOP means
+ * a limit, which is reported as such. */
+_Noreturn void interp_rs_fail(Interp *I, int rc);
+
+/* The document, created at the current canvas size on first use. */
+ImgDoc *interp_doc(Interp *I);
+
+/* A canvas on the current layer. */
+void interp_canvas(Interp *I, RsCanvas *c);
+
+#endif

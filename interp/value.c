@@ -1,0 +1,395 @@
+/* value: constructors, equality and the printed form of values. */
+#include "value.h"
+
+#include "builtins.h"
+#include "interp.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* {====== Constructors ======} */
+
+static uint32_t str_hash(const char *s, size_t n)
+{
+    uint32_t h = 2166136261u;
+    for (size_t i = 0; i < n; i++) {
+        h ^= (uint8_t)s[i];
+        h *= 16777619u;
+    }
+    return h;
+}
+
+Value val_str(Interp *I, const char *s, size_t len)
+{
+    if (len > ((size_t)1 << 30))
+        interp_raise(I, 70, NULL, "string too long (%zu bytes)", len);
+    ObjStr *o = (ObjStr *)gfx_new_obj(I, OBJ_STR, sizeof(ObjStr) + len + 1);
+    o->len = len;
+    memcpy(o->chars, s, len);
+    o->chars[len] = 0;
+    o->hash = str_hash(s, len);
+    return val_obj(&o->obj);
+}
+
+Value val_cstr(Interp *I, const char *s)
+{
+    return val_str(I, s, strlen(s));
+}
+
+Value val_strf(Interp *I, const char *fmt, ...)
+{
+    char buf[1024];
+    va_list ap;
+    va_start(ap, fmt);
+    int n = vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    if (n < 0)
+        n = 0;
+    return val_str(I, buf, (size_t)n < sizeof buf ? (size_t)n : sizeof buf - 1);
+}
+
+Value val_list(Interp *I, int cap)
+{
+    ObjList *l = (ObjList *)gfx_new_obj(I, OBJ_LIST, sizeof(ObjList));
+    l->items = NULL;
+    l->len = l->cap = 0;
+    Value v = val_obj(&l->obj);
+    if (cap > 0) {
+        interp_push(I, v);
+        l->items = gfx_alloc(I, sizeof(Value) * (size_t)cap);
+        l->cap = cap;
+        interp_popn(I, 1);
+    }
+    return v;
+}
+
+void val_list_push(Interp *I, ObjList *l, Value v)
+{
+    if (l->len == l->cap) {
+        if (l->cap >= (1 << 28))
+            interp_raise(I, 70, NULL, "list too long");
+        int ncap = l->cap ? l->cap * 2 : 4;
+        /* v may be the only reference to an object: keep it reachable */
+        interp_push(I, v);
+        l->items = gfx_realloc(I, l->items, sizeof(Value) * (size_t)l->cap,
+                               sizeof(Value) * (size_t)ncap);
+        l->cap = ncap;
+        interp_popn(I, 1);
+    }
+    l->items[l->len++] = v;
+}
+
+Value val_tuple(Interp *I, int len)
+{
+    ObjTuple *t = (ObjTuple *)gfx_new_obj(I, OBJ_TUPLE, sizeof(ObjTuple) + sizeof(Value) * (size_t)len);
+    t->len = len;
+    for (int i = 0; i < len; i++)
+        t->items[i] = val_nil();
+    return val_obj(&t->obj);
+}
+
+Value val_point(Interp *I, double x, double y)
+{
+    Value v = val_tuple(I, 2);
+    AS_TUPLE(v)->items[0] = val_num(x);
+    AS_TUPLE(v)->items[1] = val_num(y);
+    return v;
+}
+
+Value val_point3(Interp *I, double x, double y, double z)
+{
+    Value v = val_tuple(I, 3);
+    AS_TUPLE(v)->items[0] = val_num(x);
+    AS_TUPLE(v)->items[1] = val_num(y);
+    AS_TUPLE(v)->items[2] = val_num(z);
+    return v;
+}
+
+Value val_range(Interp *I, double start, double end, double step)
+{
+    ObjRange *r = (ObjRange *)gfx_new_obj(I, OBJ_RANGE, sizeof(ObjRange));
+    r->start = start;
+    r->end = end;
+    r->step = step;
+    return val_obj(&r->obj);
+}
+
+Value val_xform(Interp *I, int dim, const double *m)
+{
+    ObjXform *x = (ObjXform *)gfx_new_obj(I, OBJ_XFORM, sizeof(ObjXform));
+    x->dim = dim;
+    memset(x->m, 0, sizeof x->m);
+    memcpy(x->m, m, sizeof(double) * (dim == 2 ? 9 : 16));
+    return val_obj(&x->obj);
+}
+
+Value val_native(Interp *I, const NativeKind *kind, void *data, size_t bytes)
+{
+    ObjNative *n = (ObjNative *)gfx_new_obj(I, OBJ_NATIVE, sizeof(ObjNative));
+    n->kind = kind;
+    n->data = data;
+    n->obj.size += bytes;
+    return val_obj(&n->obj);
+}
+
+/* {====== Inspection ======} */
+
+const char *val_type_name(Value v)
+{
+    switch (v.type) {
+    case VAL_UNDEF: return "no value";
+    case VAL_NIL: return "nil";
+    case VAL_BOOL: return "boolean";
+    case VAL_NUM: return "number";
+    case VAL_COLOR: return "color";
+    default: break;
+    }
+    switch (v.as.obj->type) {
+    case OBJ_STR: return "string";
+    case OBJ_LIST: return "list";
+    case OBJ_TUPLE: return AS_TUPLE(v)->len <= 3 ? "point" : "tuple";
+    case OBJ_RANGE: return "range";
+    case OBJ_XFORM: return "transform";
+    case OBJ_FN: case OBJ_BUILTIN: return "function";
+    case OBJ_NATIVE: return AS_NATIVE(v)->kind->name;
+    default: return "?";
+    }
+}
+
+void *val_native_data(Value v, const NativeKind *k)
+{
+    return val_is(v, OBJ_NATIVE) && AS_NATIVE(v)->kind == k ? AS_NATIVE(v)->data : NULL;
+}
+
+static bool seq_equal(const Value *a, int na, const Value *b, int nb)
+{
+    if (na != nb)
+        return false;
+    for (int i = 0; i < na; i++)
+        if (!val_equal(a[i], b[i]))
+            return false;
+    return true;
+}
+
+static bool color_num_equal(Color c, double n)
+{
+    return c.index != COLOR_RGB && n == (double)c.index;
+}
+
+static bool obj_equal(Value a, Value b)
+{
+    Obj *x = a.as.obj, *y = b.as.obj;
+    if (x == y)
+        return true;
+    if (x->type != y->type)
+        return false;
+    switch (x->type) {
+    case OBJ_STR:
+        return AS_STR(a)->len == AS_STR(b)->len &&
+               memcmp(AS_STR(a)->chars, AS_STR(b)->chars, AS_STR(a)->len) == 0;
+    case OBJ_LIST:
+        return seq_equal(AS_LIST(a)->items, AS_LIST(a)->len, AS_LIST(b)->items, AS_LIST(b)->len);
+    case OBJ_TUPLE:
+        return seq_equal(AS_TUPLE(a)->items, AS_TUPLE(a)->len, AS_TUPLE(b)->items,
+                         AS_TUPLE(b)->len);
+    case OBJ_RANGE:
+        return AS_RANGE(a)->start == AS_RANGE(b)->start && AS_RANGE(a)->end == AS_RANGE(b)->end &&
+               AS_RANGE(a)->step == AS_RANGE(b)->step;
+    case OBJ_XFORM:
+        return AS_XFORM(a)->dim == AS_XFORM(b)->dim &&
+               memcmp(AS_XFORM(a)->m, AS_XFORM(b)->m, sizeof AS_XFORM(a)->m) == 0;
+    case OBJ_BUILTIN:
+        return ((ObjBuiltin *)x)->bi == ((ObjBuiltin *)y)->bi;
+    default:
+        return false;
+    }
+}
+
+bool val_equal(Value a, Value b)
+{
+    if (a.type == VAL_COLOR && b.type == VAL_NUM)
+        return color_num_equal(a.as.color, b.as.num);
+    if (a.type == VAL_NUM && b.type == VAL_COLOR)
+        return color_num_equal(b.as.color, a.as.num);
+    if (a.type != b.type)
+        return false;
+    switch (a.type) {
+    case VAL_UNDEF:
+    case VAL_NIL: return true;
+    case VAL_BOOL: return a.as.b == b.as.b;
+    case VAL_NUM: return a.as.num == b.as.num;
+    case VAL_COLOR:
+        if (a.as.color.index != COLOR_RGB && b.as.color.index != COLOR_RGB)
+            return a.as.color.index == b.as.color.index;
+        return a.as.color.r == b.as.color.r && a.as.color.g == b.as.color.g &&
+               a.as.color.b == b.as.color.b && a.as.color.a == b.as.color.a;
+    default: return obj_equal(a, b);
+    }
+}
+
+/* {====== Text buffers ======} */
+
+void sb_init(StrBuf *b)
+{
+    b->s = NULL;
+    b->len = b->cap = 0;
+}
+
+void sb_free(StrBuf *b)
+{
+    free(b->s);
+    sb_init(b);
+}
+
+void sb_add(StrBuf *b, const char *s, size_t n)
+{
+    if (b->len + n + 1 > b->cap) {
+        size_t ncap = b->cap ? b->cap : 64;
+        while (ncap < b->len + n + 1)
+            ncap *= 2;
+        char *ns = realloc(b->s, ncap);
+        if (!ns)
+            return; /* output is truncated rather than lost entirely */
+        b->s = ns;
+        b->cap = ncap;
+    }
+    memcpy(b->s + b->len, s, n);
+    b->len += n;
+    b->s[b->len] = 0;
+}
+
+void sb_puts(StrBuf *b, const char *s)
+{
+    sb_add(b, s, strlen(s));
+}
+
+void sb_printf(StrBuf *b, const char *fmt, ...)
+{
+    char buf[512];
+    va_list ap;
+    va_start(ap, fmt);
+    int n = vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    if (n > 0)
+        sb_add(b, buf, (size_t)n < sizeof buf ? (size_t)n : sizeof buf - 1);
+}
+
+/* {====== Printed forms ======} */
+
+void val_format_num(char *buf, size_t cap, double n)
+{
+    if (isnan(n)) {
+        snprintf(buf, cap, "nan");
+        return;
+    }
+    if (isinf(n)) {
+        snprintf(buf, cap, n > 0 ? "inf" : "-inf");
+        return;
+    }
+    if (n == 0) {
+        snprintf(buf, cap, "0"); /* also -0 */
+        return;
+    }
+    if (n == floor(n) && fabs(n) < 1e16) {
+        snprintf(buf, cap, "%.0f", n);
+        return;
+    }
+    /* shortest of 15..17 significant digits that reads back exactly */
+    for (int prec = 15; prec <= 17; prec++) {
+        snprintf(buf, cap, "%.*g", prec, n);
+        if (strtod(buf, NULL) == n)
+            return;
+    }
+}
+
+static void format_seq(StrBuf *b, const Value *items, int n, const char *open, const char *close)
+{
+    sb_puts(b, open);
+    for (int i = 0; i < n; i++) {
+        if (i)
+            sb_puts(b, ", ");
+        val_format(b, items[i], true);
+    }
+    sb_puts(b, close);
+}
+
+static void format_color(StrBuf *b, Color c)
+{
+    static const char *const names[16] = {
+        "BLACK", "BLUE", "GREEN", "CYAN", "RED", "MAGENTA", "BROWN", "LIGHTGRAY", "DARKGRAY",
+        "LIGHTBLUE", "LIGHTGREEN", "LIGHTCYAN", "LIGHTRED", "LIGHTMAGENTA", "YELLOW", "WHITE"};
+    if (c.index != COLOR_RGB) {
+        sb_puts(b, names[c.index & 15]);
+        return;
+    }
+    sb_printf(b, "#%02x%02x%02x", c.r, c.g, c.b);
+    if (c.a != 255)
+        sb_printf(b, "%02x", c.a);
+}
+
+static void format_matrix(StrBuf *b, const ObjXform *x)
+{
+    int n = x->dim + 1;
+    char cells[16][40];
+    int width[4] = {1, 1, 1, 1}; /* per column, so columns line up */
+    for (int i = 0; i < n * n; i++) {
+        val_format_num(cells[i], sizeof cells[i], x->m[i]);
+        int w = (int)strlen(cells[i]);
+        if (w > width[i % n])
+            width[i % n] = w;
+    }
+    for (int r = 0; r < n; r++) {
+        sb_puts(b, r ? "\n[" : "[");
+        for (int c = 0; c < n; c++)
+            sb_printf(b, "%s%*s", c ? "  " : "", width[c], cells[r * n + c]);
+        sb_puts(b, "]");
+    }
+}
+
+static void format_obj(StrBuf *b, Value v, bool quote)
+{
+    char num[64], num2[64], num3[64];
+    switch (v.as.obj->type) {
+    case OBJ_STR:
+        if (quote)
+            sb_puts(b, "\"");
+        sb_add(b, AS_STR(v)->chars, AS_STR(v)->len);
+        if (quote)
+            sb_puts(b, "\"");
+        break;
+    case OBJ_LIST: format_seq(b, AS_LIST(v)->items, AS_LIST(v)->len, "[", "]"); break;
+    case OBJ_TUPLE: format_seq(b, AS_TUPLE(v)->items, AS_TUPLE(v)->len, "(", ")"); break;
+    case OBJ_RANGE:
+        val_format_num(num, sizeof num, AS_RANGE(v)->start);
+        val_format_num(num2, sizeof num2, AS_RANGE(v)->end);
+        sb_printf(b, "%s..%s", num, num2);
+        if (AS_RANGE(v)->step != 1) {
+            val_format_num(num3, sizeof num3, AS_RANGE(v)->step);
+            sb_printf(b, " step %s", num3);
+        }
+        break;
+    case OBJ_XFORM: format_matrix(b, AS_XFORM(v)); break;
+    case OBJ_FN: sb_printf(b, "<fn %s>", AS_FN(v)->name); break;
+    case OBJ_BUILTIN: sb_printf(b, "<builtin %s>", ((ObjBuiltin *)v.as.obj)->bi->name); break;
+    case OBJ_NATIVE: bi_format_native(b, v); break;
+    }
+}
+
+void val_format(StrBuf *b, Value v, bool quote)
+{
+    char num[64];
+    switch (v.type) {
+    case VAL_UNDEF:
+    case VAL_NIL: sb_puts(b, "nil"); break;
+    case VAL_BOOL: sb_puts(b, v.as.b ? "true" : "false"); break;
+    case VAL_NUM:
+        val_format_num(num, sizeof num, v.as.num);
+        sb_puts(b, num);
+        break;
+    case VAL_COLOR: format_color(b, v.as.color); break;
+    default: format_obj(b, v, quote); break;
+    }
+}

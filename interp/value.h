@@ -1,0 +1,201 @@
+#ifndef GFX_VALUE_H
+#define GFX_VALUE_H
+/*
+ * value: the values of the gfxlab language and the heap objects behind them.
+ *
+ * A Value is 16 bytes: a type tag and an immediate (number, boolean, colour)
+ * or a pointer to a heap object. Heap objects are created only through
+ * val_new_* (which go through the interpreter's allocation funnel), are
+ * linked into the interpreter's object list, and are freed by the garbage
+ * collector (interp.c) or when the interpreter is destroyed — never by hand.
+ * So a longjmp out of evaluation leaks nothing.
+ */
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+typedef struct Interp Interp;
+typedef struct Obj Obj;
+
+typedef enum ValType {
+    VAL_UNDEF = 0, /* internal: a declared variable not yet given a value */
+    VAL_NIL,
+    VAL_BOOL,
+    VAL_NUM,
+    VAL_COLOR,
+    VAL_OBJ
+} ValType;
+
+/* A colour: RGBA plus the BGI palette index it names (0..15) or COLOR_RGB. */
+typedef struct Color {
+    uint8_t r, g, b, a;
+    uint8_t index; /* palette entry, or COLOR_RGB for a direct colour */
+} Color;
+#define COLOR_RGB 0xFF
+
+typedef struct Value {
+    uint8_t type; /* a ValType */
+    union {
+        double num;
+        bool b;
+        Color color;
+        Obj *obj;
+    } as;
+} Value;
+
+typedef enum ObjType {
+    OBJ_STR,
+    OBJ_LIST,
+    OBJ_TUPLE,
+    OBJ_RANGE,
+    OBJ_XFORM,    /* 2D (3x3) or 3D (4x4) transform */
+    OBJ_FN,       /* user function */
+    OBJ_BUILTIN,  /* builtin function as a value */
+    OBJ_NATIVE    /* runtime data (image, mesh, font...) with a finalizer */
+} ObjType;
+
+struct Obj {
+    Obj *next;       /* interpreter's list of all objects */
+    size_t size;     /* bytes charged to the memory limit */
+    uint8_t type;    /* an ObjType */
+    uint8_t marked;  /* GC mark */
+};
+
+typedef struct ObjStr {
+    Obj obj;
+    size_t len;      /* bytes, not counting the terminating NUL */
+    uint32_t hash;   /* FNV-1a of the bytes */
+    char chars[];    /* NUL-terminated */
+} ObjStr;
+
+typedef struct ObjList {
+    Obj obj;
+    Value *items;    /* allocated through the funnel */
+    int len, cap;
+} ObjList;
+
+typedef struct ObjTuple {
+    Obj obj;
+    int len;         /* 2 or 3 (points); any length >= 2 is allowed */
+    Value items[];
+} ObjTuple;
+
+typedef struct ObjRange {
+    Obj obj;
+    double start, end, step; /* half-open: start, start+step, ... < end */
+} ObjRange;
+
+typedef struct ObjXform {
+    Obj obj;
+    int dim;         /* 2 (3x3 matrix) or 3 (4x4 matrix) */
+    double m[16];    /* row-major; for dim 2 the first 9 entries */
+} ObjXform;
+
+typedef struct Ast Ast;
+struct Source;
+typedef struct ObjFn {
+    Obj obj;
+    Ast *decl;                 /* the AST_FN node (its arena outlives the function) */
+    const char *name;
+    const struct Source *src;  /* the source it was defined in (for errors) */
+} ObjFn;
+
+struct Builtin;
+typedef struct ObjBuiltin {
+    Obj obj;
+    const struct Builtin *bi;
+} ObjBuiltin;
+
+/* Runtime data owned by a value: kind names the type for messages ("image"),
+ * free releases data when the object dies, mark (optional) marks values it
+ * holds. */
+typedef struct NativeKind {
+    const char *name;
+    void (*free)(Interp *I, void *data);
+    void (*mark)(Interp *I, void *data);
+} NativeKind;
+
+typedef struct ObjNative {
+    Obj obj;
+    const NativeKind *kind;
+    void *data;
+} ObjNative;
+
+/* {====== Constructors ======} */
+static inline Value val_nil(void) { Value v = {.type = VAL_NIL}; return v; }
+static inline Value val_undef(void) { Value v = {.type = VAL_UNDEF}; return v; }
+static inline Value val_num(double n) { Value v = {.type = VAL_NUM, .as.num = n}; return v; }
+static inline Value val_bool(bool b) { Value v = {.type = VAL_BOOL, .as.b = b}; return v; }
+static inline Value val_color(Color c) { Value v = {.type = VAL_COLOR, .as.color = c}; return v; }
+static inline Value val_obj(Obj *o) { Value v = {.type = VAL_OBJ, .as.obj = o}; return v; }
+
+static inline bool val_is(Value v, ObjType t) { return v.type == VAL_OBJ && v.as.obj->type == t; }
+#define AS_STR(v) ((ObjStr *)(v).as.obj)
+#define AS_LIST(v) ((ObjList *)(v).as.obj)
+#define AS_TUPLE(v) ((ObjTuple *)(v).as.obj)
+#define AS_RANGE(v) ((ObjRange *)(v).as.obj)
+#define AS_XFORM(v) ((ObjXform *)(v).as.obj)
+#define AS_FN(v) ((ObjFn *)(v).as.obj)
+#define AS_NATIVE(v) ((ObjNative *)(v).as.obj)
+
+/* New objects (raise "out of memory" through the interpreter on failure). */
+Value val_str(Interp *I, const char *s, size_t len);
+Value val_cstr(Interp *I, const char *s);
+Value val_strf(Interp *I, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+Value val_list(Interp *I, int cap);
+Value val_tuple(Interp *I, int len);            /* items set to nil */
+Value val_point(Interp *I, double x, double y);
+Value val_point3(Interp *I, double x, double y, double z);
+Value val_range(Interp *I, double start, double end, double step);
+Value val_xform(Interp *I, int dim, const double *m);
+Value val_native(Interp *I, const NativeKind *kind, void *data, size_t bytes);
+
+/* Append to a list (grows through the funnel). */
+void val_list_push(Interp *I, ObjList *l, Value v);
+
+/* {====== Inspection ======} */
+
+/* The name used in messages: "number", "string", "list", "point", "image"... */
+const char *val_type_name(Value v);
+
+/* Truthiness: nil and false are false; everything else (0 too) is true. */
+static inline bool val_truthy(Value v)
+{
+    return !(v.type == VAL_NIL || v.type == VAL_UNDEF || (v.type == VAL_BOOL && !v.as.b));
+}
+
+/* Deep equality (numbers by value, lists/tuples element-wise, colours by
+ * RGBA — a palette colour also equals the number of its index). */
+bool val_equal(Value a, Value b);
+
+/* Native data of kind k, or NULL if v is not such a value. */
+void *val_native_data(Value v, const NativeKind *k);
+
+/* {====== Printing ======}
+ * A growable text buffer and the readable form of every value. */
+typedef struct StrBuf {
+    char *s;
+    size_t len, cap;
+} StrBuf;
+
+void sb_init(StrBuf *b);
+void sb_free(StrBuf *b);
+void sb_add(StrBuf *b, const char *s, size_t n);
+void sb_puts(StrBuf *b, const char *s);
+void sb_printf(StrBuf *b, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* Append v's printed form; quote: strings inside lists are quoted. */
+void val_format(StrBuf *b, Value v, bool quote);
+
+/* Shortest text that reads back as n; integers without a decimal point. */
+void val_format_num(char *buf, size_t cap, double n);
+
+#endif

@@ -1,0 +1,94 @@
+#ifndef GFX_CANVAS_H
+#define GFX_CANVAS_H
+/*
+ * canvas: a drawing target, and how one pixel is written to it.
+ *
+ * An RsCanvas is what the 2D and 3D rasterizers draw into: an RGBA image,
+ * optionally a palette-index plane beside it, the BGI palette, and a clip
+ * rectangle. Every pixel drawn with a BGI palette colour also records its
+ * index (0..15) in the plane, so changing a palette entry later recolours what
+ * was drawn with it, as on VGA hardware; direct RGB colours, blended and
+ * anti-aliased pixels record RS_NOINDEX.
+ *
+ * Ownership: an RsCanvas borrows everything it points to; it is a plain
+ * struct the caller fills (usually from an ImgDoc layer) and may live on the
+ * stack.
+ */
+#include "image.h"
+
+#include <stdint.h>
+
+#define RS_NOINDEX 0xFF /* index-plane value: not a palette pixel */
+
+/* The 16-entry BGI palette: each entry is an EGA colour number 0..63 and
+ * the RGB it shows as (or any RGB, after setrgbpalette). */
+typedef struct RsPalette {
+    uint8_t rgb[16][3]; /* what each entry looks like */
+    int8_t ega[16];     /* EGA colour number per entry, -1 after setrgbpalette */
+} RsPalette;
+
+/* Write operations (the BGI putimage/setwritemode ops, plus blending). */
+typedef enum RsOp {
+    RS_OP_COPY = 0, /* replace the pixel */
+    RS_OP_XOR = 1,  /* index ^ src (palette pixels) or RGB ^ src */
+    RS_OP_OR = 2,
+    RS_OP_AND = 3,
+    RS_OP_NOT = 4,  /* replace with the inverse of the source */
+    RS_OP_OVER = 5  /* source-over alpha blend (used for alpha < 255) */
+} RsOp;
+
+/* How to paint one pixel. Build it with rs_paint_index or rs_paint_rgba. */
+typedef struct RsPaint {
+    uint8_t rgba[4]; /* colour to write (for palette paints: the palette RGB) */
+    uint8_t index;   /* palette index 0..15, or RS_NOINDEX */
+    uint8_t op;      /* an RsOp */
+} RsPaint;
+
+typedef struct RsCanvas {
+    RsImage *img;            /* RGBA target (borrowed) */
+    uint8_t *index;          /* palette-index plane, or NULL (then indices are not kept) */
+    size_t index_stride;     /* bytes per row of the index plane */
+    const RsPalette *pal;    /* palette used by index ops (borrowed, not NULL) */
+    int cx0, cy0, cx1, cy1;  /* clip rectangle, inclusive, in image pixels */
+} RsCanvas;
+
+/* The default BGI palette (EGA colours 0,1,2,3,4,5,20,7,56..63). */
+void rs_palette_default(RsPalette *pal);
+
+/* RGB of an EGA colour number 0..63 (rgbRGB bits, 0x55/0xAA levels). */
+void rs_ega_rgb(int ega, uint8_t rgb[3]);
+
+/* Set up a canvas over img (index plane optional) clipped to the image. */
+void rs_canvas_init(RsCanvas *c, RsImage *img, uint8_t *index, size_t index_stride,
+                    const RsPalette *pal);
+
+/* Narrow the clip rectangle (inclusive); it is intersected with the image. */
+void rs_canvas_clip(RsCanvas *c, int x0, int y0, int x1, int y1);
+
+/* Paint for palette entry `index` (0..15) with op. */
+RsPaint rs_paint_index(const RsPalette *pal, int index, RsOp op);
+
+/* Paint for a direct colour; alpha < 255 turns COPY into OVER. */
+RsPaint rs_paint_rgba(const uint8_t rgba[4], RsOp op);
+
+/* Write one pixel, clipped. */
+void rs_plot(RsCanvas *c, int x, int y, const RsPaint *p);
+
+/* Write pixels x0..x1 (inclusive, any order) of row y, clipped. */
+void rs_span(RsCanvas *c, int x0, int x1, int y, const RsPaint *p);
+
+/* Write one pixel with coverage 0..255 (anti-aliasing): blends the paint's
+ * colour over the pixel with alpha scaled by coverage; the index becomes
+ * RS_NOINDEX unless coverage is 255 and the paint is opaque COPY. */
+void rs_plot_cov(RsCanvas *c, int x, int y, const RsPaint *p, int coverage);
+
+/* Read a pixel (no clipping beyond the image): its RGBA and its index
+ * (RS_NOINDEX if none). Returns 0 if (x, y) is outside the image. */
+int rs_read(const RsCanvas *c, int x, int y, uint8_t rgba[4], uint8_t *index);
+
+/* After palette entry i changed: recolour every pixel of img whose index is
+ * i (the index plane must be present). */
+void rs_recolor_index(RsImage *img, const uint8_t *index, size_t index_stride,
+                      const RsPalette *pal, int i);
+
+#endif

@@ -1,0 +1,122 @@
+/* rs: runtime context, allocation funnel, errors and work counting. */
+#include "rs.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Every block is preceded by this header; 16 bytes keeps max alignment. */
+typedef union RsBlock {
+    size_t size;
+    max_align_t align;
+} RsBlock;
+
+static void *default_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
+{
+    (void)ud;
+    (void)osize;
+    if (nsize == 0) {
+        free(ptr);
+        return NULL;
+    }
+    return realloc(ptr, nsize);
+}
+
+void rs_ctx_init(RsCtx *ctx)
+{
+    memset(ctx, 0, sizeof *ctx);
+    ctx->alloc = default_alloc;
+}
+
+int rs_mul2(size_t a, size_t b, size_t *out)
+{
+    if (a != 0 && b > SIZE_MAX / a)
+        return 0;
+    *out = a * b;
+    return 1;
+}
+
+int rs_mul3(size_t a, size_t b, size_t c, size_t *out)
+{
+    size_t ab;
+    return rs_mul2(a, b, &ab) && rs_mul2(ab, c, out);
+}
+
+void *rs_realloc(RsCtx *ctx, void *p, size_t n)
+{
+    RsBlock *old = p ? (RsBlock *)p - 1 : NULL;
+    size_t osize = old ? old->size + sizeof(RsBlock) : 0;
+    if (n > SIZE_MAX - sizeof(RsBlock)) {
+        rs_fail(ctx, "out of memory");
+        return NULL;
+    }
+    RsBlock *b = ctx->alloc(ctx->alloc_ud, old, osize, n + sizeof(RsBlock));
+    if (!b) {
+        rs_fail(ctx, "out of memory");
+        return NULL;
+    }
+    b->size = n;
+    return b + 1;
+}
+
+void *rs_malloc(RsCtx *ctx, size_t n)
+{
+    return rs_realloc(ctx, NULL, n);
+}
+
+void *rs_calloc(RsCtx *ctx, size_t count, size_t size)
+{
+    size_t n;
+    if (!rs_mul2(count, size, &n)) {
+        rs_fail(ctx, "out of memory");
+        return NULL;
+    }
+    void *p = rs_malloc(ctx, n);
+    if (p)
+        memset(p, 0, n);
+    return p;
+}
+
+void rs_free(RsCtx *ctx, void *p)
+{
+    if (!p)
+        return;
+    RsBlock *b = (RsBlock *)p - 1;
+    ctx->alloc(ctx->alloc_ud, b, b->size + sizeof(RsBlock), 0);
+}
+
+char *rs_strdup(RsCtx *ctx, const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *d = rs_malloc(ctx, n);
+    if (d)
+        memcpy(d, s, n);
+    return d;
+}
+
+int rs_fail(RsCtx *ctx, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(ctx->err, sizeof ctx->err, fmt, ap);
+    va_end(ap);
+    return RS_ERR;
+}
+
+int rs_tick(RsCtx *ctx, uint64_t work)
+{
+    if (ctx->stopped)
+        return RS_STOP;
+    ctx->pending += work;
+    if (ctx->pending < 65536 || !ctx->tick)
+        return RS_OK;
+    uint64_t w = ctx->pending;
+    ctx->pending = 0;
+    if (ctx->tick(ctx->tick_ud, w)) {
+        ctx->stopped = 1;
+        snprintf(ctx->err, sizeof ctx->err, "stopped");
+        return RS_STOP;
+    }
+    return RS_OK;
+}

@@ -1,0 +1,45 @@
+# Unit tests of runtime/ (link only the runtime: it must stand alone) and of
+# grammar/ and interp/; language tests as scripts with // expect: lines.
+
+file(GLOB GFX_RT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/rt_*.c)
+foreach(src ${GFX_RT_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE ${GFX_WARN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+  target_link_libraries(${name} PRIVATE gfx_runtime)
+  add_test(NAME unit/${name} COMMAND ${name})
+  set_tests_properties(unit/${name} PROPERTIES
+    ENVIRONMENT "GFX_DATA=${CMAKE_SOURCE_DIR}/../shared/data;GFX_TESTS=${CMAKE_CURRENT_SOURCE_DIR}"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
+
+file(GLOB GFX_IN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/in_*.c)
+foreach(src ${GFX_IN_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE ${GFX_WARN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+  target_link_libraries(${name} PRIVATE gfx_interp)
+  add_test(NAME unit/${name} COMMAND ${name})
+  set_tests_properties(unit/${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
+
+# Language tests: every tests/lang/**/*.gfx is one ctest test.
+add_executable(lang_runner ${CMAKE_CURRENT_SOURCE_DIR}/lang_runner.c)
+target_compile_options(lang_runner PRIVATE ${GFX_WARN})
+file(GLOB_RECURSE GFX_LANG_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lang/*.gfx)
+foreach(script ${GFX_LANG_TESTS})
+  file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR}/lang ${script})
+  add_test(NAME lang/${rel}
+           COMMAND lang_runner $<TARGET_FILE:gfxlab> ${script} ${CMAKE_CURRENT_BINARY_DIR}/lang-out)
+endforeach()
+
+# Shell-level tests (CLI behaviour, examples, golden images).
+file(GLOB GFX_SH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+list(FILTER GFX_SH_TESTS EXCLUDE REGEX "/lib\\.sh$")
+foreach(script ${GFX_SH_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli/${name} COMMAND sh ${script} $<TARGET_FILE:gfxlab> ${CMAKE_SOURCE_DIR}
+           ${CMAKE_CURRENT_BINARY_DIR}/cli-out/${name})
+endforeach()

@@ -1,0 +1,47 @@
+#!/bin/sh
+# setup.sh: install what gfxlab needs from Debian's packages (only what is
+# missing), then configure and build it in build/ (or $GFX_BUILD).
+# Sourced by examples.sh and test.sh; safe to run again.
+set -eu
+
+GFX_ROOT=$(cd "$(dirname "$0")/.." && pwd)
+GFX_BUILD=${GFX_BUILD:-$GFX_ROOT/build}
+
+# package  file-or-command-that-shows-it-is-installed
+need_pkgs() {
+    missing=""
+    while [ $# -ge 2 ]; do
+        pkg=$1 probe=$2
+        shift 2
+        case $probe in
+            /*) [ -e "$probe" ] || missing="$missing $pkg" ;;
+            *) command -v "$probe" >/dev/null 2>&1 || missing="$missing $pkg" ;;
+        esac
+    done
+    [ -z "$missing" ] && return 0
+    echo "setup: installing$missing" >&2
+    SUDO=""
+    if [ "$(id -u)" -ne 0 ]; then
+        if command -v sudo >/dev/null 2>&1; then SUDO=sudo; else
+            echo "setup: need root (or sudo) to install:$missing" >&2; exit 1
+        fi
+    fi
+    export DEBIAN_FRONTEND=noninteractive
+    $SUDO apt-get update -qq >/dev/null 2>&1 || true
+    # shellcheck disable=SC2086
+    $SUDO apt-get install -y -qq --no-install-recommends $missing >/dev/null
+}
+
+need_pkgs \
+    cmake cmake  make make  gcc gcc  flex flex  bison bison  pkg-config pkg-config \
+    libpng-dev /usr/include/png.h  zlib1g-dev /usr/include/zlib.h \
+    libgif-dev /usr/include/gif_lib.h  libjpeg-dev /usr/include/jpeglib.h \
+    libfreetype-dev /usr/include/freetype2/ft2build.h \
+    libedit-dev /usr/include/editline/readline.h \
+    fonts-dejavu-core /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
+
+JOBS=$(nproc 2>/dev/null || echo 2)
+cmake -S "$GFX_ROOT" -B "$GFX_BUILD" -DCMAKE_BUILD_TYPE=${GFX_BUILD_TYPE:-RelWithDebInfo} \
+    ${GFX_CMAKE_FLAGS:-} >/dev/null
+cmake --build "$GFX_BUILD" -j "$JOBS" -- --no-print-directory >/dev/null || \
+    cmake --build "$GFX_BUILD" -j 1
