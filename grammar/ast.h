@@ -76,6 +76,7 @@ struct Ast {
     int scope;         /* where slot lives (resolver-defined) */
     int nslots;        /* AST_FN / chunk: frame size */
     void *ref;         /* resolver-defined pointer (e.g. the builtin entry) */
+    void (*run)(void); /* interpreter-defined handler for this node (cast before use) */
 };
 
 /* {====== Arena ======} */

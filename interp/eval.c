@@ -9,6 +9,12 @@
 #include <stdio.h>
 #include <string.h>
 
+typedef Value (*EvalFn)(Interp *, const Ast *);
+typedef int (*ExecFn)(Interp *, const Ast *);
+/* Every node has a handler chosen by ev_prepare for its kind and operands. */
+#define EVAL(n) (((EvalFn)(n)->run)(I, (n)))
+#define EXEC(n) (((ExecFn)(n)->run)(I, (n)))
+
 static inline void step(Interp *I)
 {
     if (++I->steps >= I->next_check)
@@ -244,30 +250,118 @@ static Value binop_slow(Interp *I, const Ast *n, int op, Value a, Value b)
     bad_operands(I, n, op, a, b);
 }
 
-static Value eval_binary(Interp *I, const Ast *n)
+/* floor() without a libm call for the usual range (exact below 2^52). */
+static inline double fast_floor(double x)
 {
-    if (n->op == OP_AND || n->op == OP_OR) {
-        Value a = ev_eval(I, n->a);
-        if (val_truthy(a) == (n->op == OP_OR))
-            return a;
-        return ev_eval(I, n->b);
+    if (x > -4.5e15 && x < 4.5e15) {
+        double t = (double)(int64_t)x;
+        return t > x ? t - 1 : t;
     }
-    Value a = ev_eval(I, n->a);
-    if (a.type == VAL_NUM) {
-        Value b = ev_eval(I, n->b);
-        if (b.type == VAL_NUM)
-            return num_binop(I, n, n->op, a.as.num, b.as.num);
-        return binop_slow(I, n, n->op, a, b);
-    }
+    return floor(x);
+}
+
+/* The left operand is not a number: keep it alive while the right one is
+ * evaluated, then take the general path. */
+__attribute__((noinline)) static Value binop_obj(Interp *I, const Ast *n, Value a)
+{
     interp_push(I, a);
-    Value b = ev_eval(I, n->b);
+    Value b = EVAL(n->b);
     interp_popn(I, 1);
     return binop_slow(I, n, n->op, a, b);
 }
 
+__attribute__((noinline)) static Value binop_numobj(Interp *I, const Ast *n, Value a, Value b)
+{
+    return binop_slow(I, n, n->op, a, b);
+}
+
+__attribute__((noinline)) static Value div_zero(Interp *I, const Ast *n)
+{
+    rt_error(I, n, n->op == '%' ? "division by zero (in '%%')" : "division by zero");
+}
+
+static Value h_local(Interp *I, const Ast *n);
+static Value h_global(Interp *I, const Ast *n);
+static Value h_num(Interp *I, const Ast *n);
+
+/* Evaluate an operand, loading locals, globals and constants in place
+ * instead of through their handlers (the common leaves of arithmetic). */
+static inline Value operand(Interp *I, const Ast *c)
+{
+    EvalFn f = (EvalFn)c->run;
+    if (f == h_local) {
+        Value v = I->stack[I->fp + (size_t)c->slot];
+        if (v.type != VAL_UNDEF)
+            return v;
+    } else if (f == h_num) {
+        return val_num(c->num);
+    } else if (f == h_global) {
+        Value v = I->globals[c->slot].value;
+        if (v.type != VAL_UNDEF)
+            return v;
+    }
+    return f(I, c);
+}
+
+/* One handler per arithmetic/comparison operator, and a variant for a
+ * constant right operand (x + 1, i % 2): numbers take the fast path. */
+#define NUM_HANDLERS(name, expr)                                          \
+    static Value h_##name(Interp *I, const Ast *n)                        \
+    {                                                                     \
+        Value a = operand(I, n->a);                                       \
+        if (a.type != VAL_NUM)                                            \
+            return binop_obj(I, n, a);                                    \
+        Value b = operand(I, n->b);                                       \
+        if (b.type != VAL_NUM)                                            \
+            return binop_numobj(I, n, a, b);                              \
+        double x = a.as.num, y = b.as.num;                                \
+        return expr;                                                      \
+    }                                                                     \
+    static Value h_##name##_k(Interp *I, const Ast *n)                    \
+    {                                                                     \
+        Value a = operand(I, n->a);                                       \
+        if (a.type != VAL_NUM)                                            \
+            return binop_obj(I, n, a);                                    \
+        double x = a.as.num, y = n->b->num;                               \
+        return expr;                                                      \
+    }
+
+NUM_HANDLERS(add, val_num(x + y))
+NUM_HANDLERS(sub, val_num(x - y))
+NUM_HANDLERS(mul, val_num(x * y))
+NUM_HANDLERS(div, y == 0 ? div_zero(I, n) : val_num(x / y))
+NUM_HANDLERS(mod, y == 0 ? div_zero(I, n) : val_num(x - fast_floor(x / y) * y))
+NUM_HANDLERS(pow, val_num(pow(x, y)))
+NUM_HANDLERS(lt, val_bool(x < y))
+NUM_HANDLERS(le, val_bool(x <= y))
+NUM_HANDLERS(gt, val_bool(x > y))
+NUM_HANDLERS(ge, val_bool(x >= y))
+
+static Value h_eq(Interp *I, const Ast *n)
+{
+    Value a = EVAL(n->a);
+    interp_push(I, a);
+    Value b = EVAL(n->b);
+    interp_popn(I, 1);
+    bool eq = a.type == VAL_NUM && b.type == VAL_NUM ? a.as.num == b.as.num : val_equal(a, b);
+    return val_bool(n->op == OP_EQ ? eq : !eq);
+}
+
+static Value h_and(Interp *I, const Ast *n)
+{
+    Value a = EVAL(n->a);
+    return val_truthy(a) ? EVAL(n->b) : a;
+}
+
+static Value h_or(Interp *I, const Ast *n)
+{
+    Value a = EVAL(n->a);
+    return val_truthy(a) ? a : EVAL(n->b);
+}
+
 static Value eval_unary(Interp *I, const Ast *n)
 {
-    Value a = ev_eval(I, n->a);
+    Value a = EVAL(n->a);
     if (n->op == OP_NOT)
         return val_bool(!val_truthy(a));
     if (a.type == VAL_NUM)
@@ -287,29 +381,34 @@ static Value eval_unary(Interp *I, const Ast *n)
 
 /* {====== Names, indexing, fields ======} */
 
-static Value eval_ident(Interp *I, const Ast *n)
+__attribute__((noinline)) static Value unset(Interp *I, const Ast *n)
 {
-    switch (n->scope) {
-    case SC_LOCAL: {
-        Value v = *local(I, n->slot);
-        if (v.type == VAL_UNDEF)
-            rt_error(I, n, "variable '%s' is used before it has a value", n->str);
-        return v;
-    }
-    case SC_GLOBAL: {
-        Value v = I->globals[n->slot].value;
-        if (v.type == VAL_UNDEF)
-            rt_error(I, n, "variable '%s' is used before it has a value", n->str);
-        return v;
-    }
-    case SC_CONST: return ((const BiConst *)n->ref)->value;
-    case SC_BUILTIN: {
-        ObjBuiltin *b = (ObjBuiltin *)gfx_new_obj(I, OBJ_BUILTIN, sizeof(ObjBuiltin));
-        b->bi = n->ref;
-        return val_obj(&b->obj);
-    }
-    default: rt_error(I, n, "unresolved name '%s'", n->str);
-    }
+    rt_error(I, n, "variable '%s' is used before it has a value", n->str);
+}
+
+static Value h_local(Interp *I, const Ast *n)
+{
+    Value v = *local(I, n->slot);
+    return v.type == VAL_UNDEF ? unset(I, n) : v;
+}
+
+static Value h_global(Interp *I, const Ast *n)
+{
+    Value v = I->globals[n->slot].value;
+    return v.type == VAL_UNDEF ? unset(I, n) : v;
+}
+
+static Value h_const(Interp *I, const Ast *n)
+{
+    (void)I;
+    return ((const BiConst *)n->ref)->value;
+}
+
+static Value h_builtin_value(Interp *I, const Ast *n)
+{
+    ObjBuiltin *b = (ObjBuiltin *)gfx_new_obj(I, OBJ_BUILTIN, sizeof(ObjBuiltin));
+    b->bi = n->ref;
+    return val_obj(&b->obj);
 }
 
 /* Integer index into a sequence of len items (negative counts from the end). */
@@ -341,16 +440,16 @@ static Value index_value(Interp *I, const Ast *n, Value a, Value idx)
 
 static Value eval_index(Interp *I, const Ast *n)
 {
-    Value a = ev_eval(I, n->a);
+    Value a = EVAL(n->a);
     interp_push(I, a);
-    Value idx = ev_eval(I, n->b);
+    Value idx = EVAL(n->b);
     interp_popn(I, 1);
     return index_value(I, n, a, idx);
 }
 
 static Value eval_field(Interp *I, const Ast *n)
 {
-    Value a = ev_eval(I, n->a);
+    Value a = EVAL(n->a);
     return bi_field(I, a, n->str, n);
 }
 
@@ -360,7 +459,7 @@ static Value eval_seq(Interp *I, const Ast *n, bool tuple)
 {
     size_t base = I->sp;
     for (int i = 0; i < n->nitems; i++)
-        interp_push(I, ev_eval(I, n->items[i]));
+        interp_push(I, EVAL(n->items[i]));
     Value out;
     if (tuple) {
         out = val_tuple(I, n->nitems);
@@ -394,8 +493,8 @@ static Value eval_color(const Ast *n)
 
 static Value eval_range(Interp *I, const Ast *n)
 {
-    Value a = ev_eval(I, n->a);
-    Value b = ev_eval(I, n->b);
+    Value a = EVAL(n->a);
+    Value b = EVAL(n->b);
     if (a.type != VAL_NUM || b.type != VAL_NUM)
         rt_error(I, n, "range bounds must be numbers, got %s and %s", val_type_name(a),
                  val_type_name(b));
@@ -412,7 +511,7 @@ static int push_args(Interp *I, const Ast *call)
     interp_reserve(I, (size_t)call->nitems);
     for (int i = 0; i < call->nitems; i++) {
         const Ast *arg = call->items[i];
-        interp_push(I, ev_eval(I, arg->kind == AST_NAMED ? arg->a : arg));
+        interp_push(I, EVAL(arg->kind == AST_NAMED ? arg->a : arg));
     }
     return call->nitems;
 }
@@ -430,7 +529,7 @@ static Value eval_call(Interp *I, const Ast *n)
 {
     if (n->a->kind == AST_IDENT && n->a->scope == SC_BUILTIN)
         return call_builtin(I, n->a->ref, n);
-    Value f = ev_eval(I, n->a);
+    Value f = EVAL(n->a);
     size_t base = I->sp;
     interp_push(I, f);
     if (val_is(f, OBJ_FN)) {
@@ -485,7 +584,7 @@ static void fill_defaults(Interp *I, ObjFn *fn)
         Value *slot = local(I, p);
         if (slot->type != VAL_UNDEF)
             continue;
-        Value d = ev_eval(I, decl->items[p]->a);
+        Value d = EVAL(decl->items[p]->a);
         *local(I, p) = d;
     }
 }
@@ -552,27 +651,85 @@ Value ev_call_value(Interp *I, Value fn, const Value *args, int nargs, const Ast
     return r;
 }
 
-/* {====== Expressions ======} */
+/* {====== Expression handlers ======} */
+
+static Value h_num(Interp *I, const Ast *n) { (void)I; return val_num(n->num); }
+static Value h_str(Interp *I, const Ast *n) { return val_str(I, n->str, (size_t)n->nitems); }
+static Value h_bool(Interp *I, const Ast *n) { (void)I; return val_bool(n->num != 0); }
+static Value h_nil(Interp *I, const Ast *n) { (void)I; (void)n; return val_nil(); }
+static Value h_color(Interp *I, const Ast *n) { (void)I; return eval_color(n); }
+static Value h_list(Interp *I, const Ast *n) { return eval_seq(I, n, false); }
+static Value h_tuple(Interp *I, const Ast *n) { return eval_seq(I, n, true); }
+static Value h_addr(Interp *I, const Ast *n) { return EVAL(n->a); }
+
+static Value h_call_builtin(Interp *I, const Ast *n)
+{
+    return call_builtin(I, n->a->ref, n);
+}
+
+static Value h_bad_expr(Interp *I, const Ast *n)
+{
+    rt_error(I, n, "cannot evaluate a %s here", ast_kind_name(n->kind));
+}
 
 Value ev_eval(Interp *I, const Ast *n)
 {
+    return EVAL(n);
+}
+
+static EvalFn ident_handler(const Ast *n)
+{
+    switch (n->scope) {
+    case SC_LOCAL: return h_local;
+    case SC_GLOBAL: return h_global;
+    case SC_CONST: return h_const;
+    case SC_BUILTIN: return h_builtin_value;
+    default: return h_bad_expr;
+    }
+}
+
+static EvalFn binary_handler(const Ast *n)
+{
+    bool k = n->b->kind == AST_NUM;
+    switch (n->op) {
+    case '+': return k ? h_add_k : h_add;
+    case '-': return k ? h_sub_k : h_sub;
+    case '*': return k ? h_mul_k : h_mul;
+    case '/': return k ? h_div_k : h_div;
+    case '%': return k ? h_mod_k : h_mod;
+    case OP_POW: return k ? h_pow_k : h_pow;
+    case '<': return k ? h_lt_k : h_lt;
+    case OP_LE: return k ? h_le_k : h_le;
+    case '>': return k ? h_gt_k : h_gt;
+    case OP_GE: return k ? h_ge_k : h_ge;
+    case OP_EQ:
+    case OP_NE: return h_eq;
+    case OP_AND: return h_and;
+    case OP_OR: return h_or;
+    default: return h_bad_expr;
+    }
+}
+
+static EvalFn expr_handler(const Ast *n)
+{
     switch (n->kind) {
-    case AST_NUM: return val_num(n->num);
-    case AST_IDENT: return eval_ident(I, n);
-    case AST_BINARY: return eval_binary(I, n);
-    case AST_UNARY: return eval_unary(I, n);
-    case AST_CALL: return eval_call(I, n);
-    case AST_STR: return val_str(I, n->str, (size_t)n->nitems);
-    case AST_BOOL: return val_bool(n->num != 0);
-    case AST_NIL: return val_nil();
-    case AST_COLOR: return eval_color(n);
-    case AST_LIST: return eval_seq(I, n, false);
-    case AST_TUPLE: return eval_seq(I, n, true);
-    case AST_RANGE: return eval_range(I, n);
-    case AST_INDEX: return eval_index(I, n);
-    case AST_FIELD: return eval_field(I, n);
-    case AST_ADDR: return ev_eval(I, n->a);
-    default: rt_error(I, n, "cannot evaluate a %s here", ast_kind_name(n->kind));
+    case AST_NUM: return h_num;
+    case AST_IDENT: return ident_handler(n);
+    case AST_BINARY: return binary_handler(n);
+    case AST_UNARY: return eval_unary;
+    case AST_CALL:
+        return n->a->kind == AST_IDENT && n->a->scope == SC_BUILTIN ? h_call_builtin : eval_call;
+    case AST_STR: return h_str;
+    case AST_BOOL: return h_bool;
+    case AST_NIL: return h_nil;
+    case AST_COLOR: return h_color;
+    case AST_LIST: return h_list;
+    case AST_TUPLE: return h_tuple;
+    case AST_RANGE: return eval_range;
+    case AST_INDEX: return eval_index;
+    case AST_FIELD: return eval_field;
+    case AST_ADDR: return h_addr;
+    default: return h_bad_expr;
     }
 }
 
@@ -589,9 +746,9 @@ static void store(Interp *I, const Ast *t, Value v)
     }
     /* t is AST_INDEX */
     interp_push(I, v);
-    Value a = ev_eval(I, t->a);
+    Value a = EVAL(t->a);
     interp_push(I, a);
-    Value idx = ev_eval(I, t->b);
+    Value idx = EVAL(t->b);
     interp_popn(I, 2);
     if (!val_is(a, OBJ_LIST))
         rt_error(I, t, "cannot assign into %s (only list items can be assigned)",
@@ -614,10 +771,10 @@ static int compound_op(int op)
  * only when it is an index expression without side effects of note). */
 static void exec_assign(Interp *I, const Ast *n)
 {
-    Value v = ev_eval(I, n->b);
+    Value v = EVAL(n->b);
     if (n->op != '=') {
         interp_push(I, v);
-        Value old = ev_eval(I, n->a);
+        Value old = EVAL(n->a);
         interp_popn(I, 1);
         int op = compound_op(n->op);
         v = old.type == VAL_NUM && v.type == VAL_NUM ? num_binop(I, n, op, old.as.num, v.as.num)
@@ -628,7 +785,7 @@ static void exec_assign(Interp *I, const Ast *n)
 
 static void exec_incdec(Interp *I, const Ast *n)
 {
-    Value old = ev_eval(I, n->a);
+    Value old = EVAL(n->a);
     if (old.type != VAL_NUM)
         rt_error(I, n, "cannot apply '%s' to %s", n->op == '+' ? "++" : "--",
                  val_type_name(old));
@@ -641,7 +798,7 @@ static void exec_let(Interp *I, const Ast *n)
         const Ast *d = k < 0 ? n : n->items[k];
         if (d->scope == SC_GLOBAL && I->globals[d->slot].from_cli && I->depth == 0)
             continue; /* -D name=value overrides the script's default */
-        Value v = d->a ? ev_eval(I, d->a) : val_nil();
+        Value v = d->a ? EVAL(d->a) : val_nil();
         if (d->scope == SC_LOCAL)
             *local(I, d->slot) = v;
         else
@@ -654,7 +811,7 @@ static void exec_let(Interp *I, const Ast *n)
 static int exec_if(Interp *I, const Ast *n)
 {
     for (;;) {
-        if (val_truthy(ev_eval(I, n->a)))
+        if (val_truthy(EVAL(n->a)))
             return ev_exec_block(I, n->b);
         if (!n->c)
             return EV_NORMAL;
@@ -683,8 +840,8 @@ static inline bool loop_tail(Interp *I, int *st)
 static int exec_while(Interp *I, const Ast *n)
 {
     int st = EV_NORMAL;
-    while (val_truthy(ev_eval(I, n->a))) {
-        st = ev_exec_block(I, n->b);
+    while (val_truthy(EVAL(n->a))) {
+        st = EXEC(n->b);
         if (loop_tail(I, &st))
             return st;
     }
@@ -703,7 +860,7 @@ static int loop_numbers(Interp *I, const Ast *n, double a, double b, double s)
         if (s > 0 ? !(x < b) : !(x > b))
             break;
         *local(I, n->slot) = val_num(x);
-        st = ev_exec_block(I, n->b);
+        st = EXEC(n->b);
         if (loop_tail(I, &st))
             return st;
     }
@@ -724,7 +881,7 @@ static int loop_items(Interp *I, const Ast *n, Value seq)
                   : val_is(seq, OBJ_TUPLE) ? AS_TUPLE(seq)->items[i]
                                            : val_str(I, AS_STR(seq)->chars + i, 1);
         *local(I, n->slot) = v;
-        st = ev_exec_block(I, n->b);
+        st = EXEC(n->b);
         if (loop_tail(I, &st))
             return st;
     }
@@ -735,21 +892,21 @@ static int exec_for_in(Interp *I, const Ast *n)
 {
     double s = 1;
     if (n->c) {
-        Value sv = ev_eval(I, n->c);
+        Value sv = EVAL(n->c);
         if (sv.type != VAL_NUM)
             rt_error(I, n->c, "the step of a for loop must be a number, got %s",
                      val_type_name(sv));
         s = sv.as.num;
     }
     if (n->a->kind == AST_RANGE) {
-        Value a = ev_eval(I, n->a->a);
-        Value b = ev_eval(I, n->a->b);
+        Value a = EVAL(n->a->a);
+        Value b = EVAL(n->a->b);
         if (a.type != VAL_NUM || b.type != VAL_NUM)
             rt_error(I, n->a, "range bounds must be numbers, got %s and %s", val_type_name(a),
                      val_type_name(b));
         return loop_numbers(I, n, a.as.num, b.as.num, s);
     }
-    Value seq = ev_eval(I, n->a);
+    Value seq = EVAL(n->a);
     if (val_is(seq, OBJ_RANGE)) {
         ObjRange *r = AS_RANGE(seq);
         return loop_numbers(I, n, r->start, r->end, n->c ? s : r->step);
@@ -765,21 +922,21 @@ static int exec_for_in(Interp *I, const Ast *n)
 static int exec_for_c(Interp *I, const Ast *n)
 {
     if (n->a)
-        ev_exec(I, n->a);
+        EXEC(n->a);
     int st = EV_NORMAL;
-    while (!n->b || val_truthy(ev_eval(I, n->b))) {
-        st = ev_exec_block(I, n->d);
+    while (!n->b || val_truthy(EVAL(n->b))) {
+        st = EXEC(n->d);
         if (loop_tail(I, &st))
             return st;
         if (n->c)
-            ev_exec(I, n->c);
+            EXEC(n->c);
     }
     return EV_NORMAL;
 }
 
 static int exec_return(Interp *I, const Ast *n)
 {
-    I->ret = n->a ? ev_eval(I, n->a) : val_nil();
+    I->ret = n->a ? EVAL(n->a) : val_nil();
     return EV_RETURN;
 }
 
@@ -846,7 +1003,7 @@ static int exec_with(Interp *I, const Ast *n)
     ev_gpush(I);
     int mark = I->ngstack;
     for (int i = 0; i < n->nitems; i++)
-        ev_apply_state(I, ev_eval(I, n->items[i]), n->items[i]);
+        ev_apply_state(I, EVAL(n->items[i]), n->items[i]);
     int st = ev_exec_block(I, n->a);
     if (I->ngstack != mark)
         rt_error(I, n, "unbalanced push()/pop() inside 'with' (%d left open)", I->ngstack - mark);
@@ -854,40 +1011,153 @@ static int exec_with(Interp *I, const Ast *n)
     return st;
 }
 
-/* {====== Statements ======} */
+/* {====== Statement handlers ======} */
+
+static int x_expr(Interp *I, const Ast *n)
+{
+    EVAL(n->a);
+    int p = I->pending;
+    I->pending = EV_NORMAL;
+    return p;
+}
+
+static int x_assign(Interp *I, const Ast *n) { exec_assign(I, n); return EV_NORMAL; }
+static int x_let(Interp *I, const Ast *n) { exec_let(I, n); return EV_NORMAL; }
+static int x_incdec(Interp *I, const Ast *n) { exec_incdec(I, n); return EV_NORMAL; }
+static int x_fn(Interp *I, const Ast *n) { exec_fn(I, n); return EV_NORMAL; }
+static int x_break(Interp *I, const Ast *n) { (void)I; (void)n; return EV_BREAK; }
+static int x_continue(Interp *I, const Ast *n) { (void)I; (void)n; return EV_CONTINUE; }
+
+static int x_assign_local(Interp *I, const Ast *n)
+{
+    Value v = EVAL(n->b);
+    *local(I, n->a->slot) = v;
+    return EV_NORMAL;
+}
+
+static int x_assign_global(Interp *I, const Ast *n)
+{
+    I->globals[n->a->slot].value = EVAL(n->b);
+    return EV_NORMAL;
+}
+
+/* x += e and friends on a local holding a number */
+static int x_compound_local(Interp *I, const Ast *n)
+{
+    Value v = EVAL(n->b);
+    Value *p = local(I, n->a->slot);
+    if (p->type != VAL_NUM || v.type != VAL_NUM) {
+        interp_push(I, v);
+        Value old = *local(I, n->a->slot);
+        interp_popn(I, 1);
+        if (old.type == VAL_UNDEF)
+            unset(I, n->a);
+        *local(I, n->a->slot) = binop_slow(I, n, compound_op(n->op), old, v);
+        return EV_NORMAL;
+    }
+    *p = num_binop(I, n, compound_op(n->op), p->as.num, v.as.num);
+    return EV_NORMAL;
+}
+
+static int x_incdec_local(Interp *I, const Ast *n)
+{
+    Value *p = local(I, n->a->slot);
+    if (p->type != VAL_NUM) {
+        exec_incdec(I, n);
+        return EV_NORMAL;
+    }
+    p->as.num += n->op == '+' ? 1 : -1;
+    return EV_NORMAL;
+}
+
+static int x_block1(Interp *I, const Ast *n)
+{
+    const Ast *s = n->items[0];
+    I->cur_stmt = s;
+    step(I);
+    return EXEC(s);
+}
+
+static int x_block0(Interp *I, const Ast *n)
+{
+    (void)I;
+    (void)n;
+    return EV_NORMAL;
+}
+
+static int x_bad(Interp *I, const Ast *n)
+{
+    rt_error(I, n, "cannot run a %s here", ast_kind_name(n->kind));
+}
 
 int ev_exec(Interp *I, const Ast *n)
 {
     I->cur_stmt = n;
+    return EXEC(n);
+}
+
+static ExecFn assign_handler(const Ast *n)
+{
+    const Ast *t = n->a;
+    if (t->kind != AST_IDENT)
+        return x_assign;
+    if (n->op == '=')
+        return t->scope == SC_LOCAL ? x_assign_local : x_assign_global;
+    return t->scope == SC_LOCAL ? x_compound_local : x_assign;
+}
+
+static ExecFn stmt_handler(const Ast *n)
+{
     switch (n->kind) {
-    case AST_EXPR: {
-        ev_eval(I, n->a);
-        int p = I->pending;
-        I->pending = EV_NORMAL;
-        return p;
+    case AST_EXPR: return x_expr;
+    case AST_ASSIGN: return assign_handler(n);
+    case AST_LET: return x_let;
+    case AST_INCDEC:
+        return n->a->kind == AST_IDENT && n->a->scope == SC_LOCAL ? x_incdec_local : x_incdec;
+    case AST_IF: return exec_if;
+    case AST_WHILE: return exec_while;
+    case AST_FOR_IN: return exec_for_in;
+    case AST_FOR_C: return exec_for_c;
+    case AST_BREAK: return x_break;
+    case AST_CONTINUE: return x_continue;
+    case AST_RETURN: return exec_return;
+    case AST_FN: return x_fn;
+    case AST_WITH: return exec_with;
+    case AST_BLOCK: return n->nitems == 1 ? x_block1 : n->nitems == 0 ? x_block0 : ev_exec_block;
+    default: return x_bad;
     }
-    case AST_ASSIGN: exec_assign(I, n); return EV_NORMAL;
-    case AST_LET: exec_let(I, n); return EV_NORMAL;
-    case AST_INCDEC: exec_incdec(I, n); return EV_NORMAL;
-    case AST_IF: return exec_if(I, n);
-    case AST_WHILE: return exec_while(I, n);
-    case AST_FOR_IN: return exec_for_in(I, n);
-    case AST_FOR_C: return exec_for_c(I, n);
-    case AST_BREAK: return EV_BREAK;
-    case AST_CONTINUE: return EV_CONTINUE;
-    case AST_RETURN: return exec_return(I, n);
-    case AST_FN: exec_fn(I, n); return EV_NORMAL;
-    case AST_WITH: return exec_with(I, n);
-    case AST_BLOCK: return ev_exec_block(I, n);
-    default: rt_error(I, n, "cannot run a %s here", ast_kind_name(n->kind));
+}
+
+static bool is_statement(AstKind k)
+{
+    return k >= AST_BLOCK && k != AST_PARAM;
+}
+
+void ev_prepare(Ast *n)
+{
+    if (!n)
+        return;
+    if (n->kind == AST_NAMED || n->kind == AST_PARAM) {
+        ev_prepare(n->a);
+        return;
     }
+    n->run = is_statement(n->kind) ? (void (*)(void))stmt_handler(n)
+                                   : (void (*)(void))expr_handler(n);
+    ev_prepare(n->a);
+    ev_prepare(n->b);
+    ev_prepare(n->c);
+    ev_prepare(n->d);
+    for (int i = 0; i < n->nitems && n->kind != AST_STR; i++)
+        ev_prepare(n->items[i]);
 }
 
 int ev_exec_block(Interp *I, const Ast *block)
 {
     for (int i = 0; i < block->nitems; i++) {
+        const Ast *s = block->items[i];
+        I->cur_stmt = s;
         step(I);
-        int st = ev_exec(I, block->items[i]);
+        int st = EXEC(s);
         if (st != EV_NORMAL)
             return st;
     }
@@ -925,10 +1195,10 @@ void ev_run_chunk(Interp *I, const Ast *root, bool repl)
             continue;
         if (repl && s->kind == AST_EXPR) {
             I->cur_stmt = s;
-            echo(I, ev_eval(I, s->a));
+            echo(I, EVAL(s->a));
             I->pending = EV_NORMAL;
         } else {
-            ev_exec(I, s);
+            EXEC(s);
         }
     }
     I->sp = base;

@@ -21,6 +21,9 @@ Value ev_eval(Interp *I, const Ast *n);
 int ev_exec(Interp *I, const Ast *n);
 int ev_exec_block(Interp *I, const Ast *block);
 
+/* Choose every node's handler (after resolving, before running). */
+void ev_prepare(Ast *n);
+
 /* Run a resolved chunk in a new top-level frame; repl echoes the values of
  * top-level expression statements. */
 void ev_run_chunk(Interp *I, const Ast *root, bool repl);

@@ -155,12 +155,6 @@ void interp_gc(Interp *I)
     I->gc_threshold = live * 2 > ((size_t)4 << 20) ? live * 2 : ((size_t)4 << 20);
 }
 
-void interp_gc_maybe(Interp *I)
-{
-    if (I->gc_bytes > I->gc_threshold)
-        interp_gc(I);
-}
-
 /* {====== Value stack ======} */
 
 void interp_reserve(Interp *I, size_t n)
@@ -457,6 +451,7 @@ static void run_protected(Interp *I, void *ud)
 {
     RunArgs *ra = ud;
     rv_resolve_chunk(I, ra->root);
+    ev_prepare(ra->root);
     if (ra->run)
         ev_run_chunk(I, ra->root, ra->repl);
 }

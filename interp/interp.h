@@ -193,11 +193,15 @@ Obj *gfx_new_obj(Interp *I, ObjType t, size_t n);
 
 /* Collect garbage if enough was allocated; call only at safe points where
  * every live value is on the stack, in a global or in the graphics state. */
-void interp_gc_maybe(Interp *I);
+void interp_gc(Interp *I);
+static inline void interp_gc_maybe(Interp *I)
+{
+    if (I->gc_bytes > I->gc_threshold)
+        interp_gc(I);
+}
 
 /* Mark a value reachable (for NativeKind.mark hooks). */
 void interp_mark(Interp *I, Value v);
-void interp_gc(Interp *I);
 
 /* Push / pop the value stack (temporaries that must survive a GC). */
 void interp_push(Interp *I, Value v);

@@ -34,7 +34,7 @@ typedef struct Color {
 #define COLOR_RGB 0xFF
 
 typedef struct Value {
-    uint8_t type; /* a ValType */
+    uint64_t type; /* a ValType (full word: keeps returns in registers) */
     union {
         double num;
         bool b;
