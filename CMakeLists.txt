@@ -82,3 +82,4 @@ target_link_libraries(gfxlab PRIVATE gfx_interp)
 # ---- tests ----
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(bgi)

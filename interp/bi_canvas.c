@@ -1,4 +1,5 @@
 /* bi_canvas: the canvas, pixels, colour state and saving. */
+#include "bi_image.h"
 #include "builtins.h"
 #include "eval.h"
 #include "png_io.h"
@@ -32,7 +33,11 @@ void bi_path_out(Interp *I, const char *path, char *buf, size_t cap)
 
 void bi_format_native(StrBuf *b, Value v)
 {
-    sb_printf(b, "<%s>", AS_NATIVE(v)->kind->name);
+    BgiImage *im = bi_image_of(v);
+    if (im)
+        sb_printf(b, "<image %dx%d>", im->w, im->h);
+    else
+        sb_printf(b, "<%s>", AS_NATIVE(v)->kind->name);
 }
 
 static Value tuple_field(Interp *I, Value v, const char *name, const Ast *at)
@@ -67,6 +72,9 @@ Value bi_field(Interp *I, Value v, const char *name, const Ast *at)
         return tuple_field(I, v, name, at);
     if (v.type == VAL_COLOR)
         return color_field(I, v.as.color, name, at);
+    Value f;
+    if (val_record_get(v, name, &f) || bi_image_field(v, name, &f))
+        return f;
     interp_raise(I, 70, at, "%s has no field '%s'", val_type_name(v), name);
 }
 
@@ -86,7 +94,9 @@ static Value bi_canvas(Interp *I, BiArgs *a)
     I->doc = NULL;
     I->doc_w = w;
     I->doc_h = h;
-    interp_doc(I);
+    ImgDoc *d = interp_doc(I);
+    /* the viewport and current position follow the new screen */
+    bgi_setviewport(&I->rs, &I->gs.bgi, d, 0, 0, w - 1, h - 1, 1);
     return val_nil();
 }
 
@@ -106,53 +116,6 @@ static Value bi_background(Interp *I, BiArgs *a)
     if (p.op == RS_OP_OVER)
         p.op = RS_OP_COPY; /* a translucent background replaces, not blends */
     img_layer_fill(d, d->layers[d->current], &p);
-    return val_nil();
-}
-
-/* Apply the current 2D transform to (x, y). */
-static void xf_apply(const Interp *I, double x, double y, double *ox, double *oy)
-{
-    const double *m = I->gs.xf;
-    *ox = m[0] * x + m[1] * y + m[2];
-    *oy = m[3] * x + m[4] * y + m[5];
-}
-
-static Value bi_putpixel(Interp *I, BiArgs *a)
-{
-    double x, y;
-    xf_apply(I, bi_num(a, 0), bi_num(a, 1), &x, &y);
-    Color c = a->given[2] ? bi_color(a, 2) : I->gs.color;
-    RsCanvas cv;
-    interp_canvas(I, &cv);
-    RsPaint p = paint_of(I, c, RS_OP_COPY);
-    if (fabs(x) < 1e9 && fabs(y) < 1e9)
-        rs_plot(&cv, (int)floor(x + 0.5), (int)floor(y + 0.5), &p);
-    return val_nil();
-}
-
-static Value bi_getpixel(Interp *I, BiArgs *a)
-{
-    double x, y;
-    xf_apply(I, bi_num(a, 0), bi_num(a, 1), &x, &y);
-    RsCanvas cv;
-    interp_canvas(I, &cv);
-    uint8_t rgba[4], idx;
-    if (!(fabs(x) < 1e9 && fabs(y) < 1e9) ||
-        !rs_read(&cv, (int)floor(x + 0.5), (int)floor(y + 0.5), rgba, &idx))
-        return val_nil();
-    Color c = {rgba[0], rgba[1], rgba[2], rgba[3], idx == RS_NOINDEX ? COLOR_RGB : idx};
-    return val_color(c);
-}
-
-static Value bi_color_set(Interp *I, BiArgs *a)
-{
-    I->gs.color = bi_color(a, 0);
-    return val_nil();
-}
-
-static Value bi_fill_set(Interp *I, BiArgs *a)
-{
-    I->gs.fill = bi_color(a, 0);
     return val_nil();
 }
 
@@ -212,12 +175,6 @@ const Builtin bi_canvas_table[] = {
     {"canvas", bi_canvas, "w:int=640, h:int=480",
      "Start a new black canvas of w x h pixels (the default canvas is 640x480)."},
     {"background", bi_background, "color:color", "Fill the current layer with a colour."},
-    {"putpixel", bi_putpixel, "x:num, y:num, color:color?",
-     "Set one pixel (default: the current colour)."},
-    {"getpixel", bi_getpixel, "x:num, y:num",
-     "The colour of a pixel (a palette colour if drawn with one), nil outside the canvas."},
-    {"color", bi_color_set, "c:color", "Set the drawing colour (as a with-item: just there)."},
-    {"fill", bi_fill_set, "c:color", "Set the fill colour (as a with-item: just there)."},
     {"getmaxx", bi_getmaxx, "", "The largest x coordinate (width - 1)."},
     {"getmaxy", bi_getmaxy, "", "The largest y coordinate (height - 1)."},
     {"save", bi_save, "path:str",

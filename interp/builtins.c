@@ -2,12 +2,15 @@
  * generated reference (see builtins.h). */
 #include "builtins.h"
 
+#include "bgi.h"
 #include "eval.h"
 
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+
+static const BiConst bi_no_consts[] = {{NULL, {0}, NULL}};
 
 /* Every table of the interpreter, in documentation order. */
 typedef struct BiDomain {
@@ -19,6 +22,8 @@ typedef struct BiDomain {
 static const BiDomain domains[] = {
     {"Core: values, math, strings, lists", bi_core_table, bi_core_consts},
     {"Canvas and output", bi_canvas_table, bi_canvas_consts},
+    {"Transforms (2D and 3D)", bi_xform_table, bi_no_consts},
+    {"BGI drawing (graphics.h) and raster algorithms", bi_draw_table, bi_no_consts},
     {NULL, NULL, NULL},
 };
 
@@ -50,6 +55,7 @@ typedef struct BiRegistry {
     const BiConst **c_hash;
     int hash_size;             /* power of two */
     char *sigbuf;              /* copies of signatures, cut into names */
+    BiConst *bgi;              /* every BGI constant by name (from runtime/bgi.c) */
 } BiRegistry;
 
 /* {====== Hashing ======} */
@@ -208,6 +214,30 @@ static void parse_spec(Interp *I, BiSpec *sp, const Builtin *bi, char **buf)
 
 /* {====== Registry ======} */
 
+static size_t count_bgi(void)
+{
+    size_t n = 0;
+    while (bgi_constants[n].name)
+        n++;
+    return n;
+}
+
+/* Borland's constants (SOLID_FILL, COPY_PUT, TRIPLEX_FONT, ...) as numbers;
+ * the colour names are already colours from the core table. */
+static void add_bgi_constants(BiRegistry *r)
+{
+    size_t n = count_bgi();
+    r->bgi = calloc(n + 1, sizeof(BiConst));
+    if (!r->bgi)
+        return;
+    for (size_t i = 0; i < n; i++) {
+        r->bgi[i].name = bgi_constants[i].name;
+        r->bgi[i].value = val_num(bgi_constants[i].value);
+        r->bgi[i].doc = "BGI constants (graphics.h)";
+        hash_put((void **)r->c_hash, r->hash_size, r->bgi[i].name, &r->bgi[i], const_key);
+    }
+}
+
 void bi_registry_init(Interp *I)
 {
     BiRegistry *r = calloc(1, sizeof *r);
@@ -221,6 +251,7 @@ void bi_registry_init(Interp *I)
             nconst++;
     }
     r->hash_size = 1024;
+    nconst += count_bgi();
     while ((size_t)r->hash_size < 2 * (nfn + nconst))
         r->hash_size *= 2;
     r->specs = calloc(nfn, sizeof(BiSpec));
@@ -236,6 +267,7 @@ void bi_registry_init(Interp *I)
     for (const BiDomain *d = domains; d->name; d++)
         for (const BiConst *c = d->consts; c->name; c++)
             hash_put((void **)r->c_hash, r->hash_size, c->name, (void *)c, const_key);
+    add_bgi_constants(r);
     char *buf = r->sigbuf;
     for (const BiDomain *d = domains; d->name; d++)
         for (const Builtin *b = d->fns; b->name; b++) {
@@ -256,6 +288,7 @@ void bi_registry_free(Interp *I)
     free(r->fn_hash);
     free(r->c_hash);
     free(r->sigbuf);
+    free(r->bgi);
     free(r);
     I->reg = NULL;
 }
@@ -284,7 +317,8 @@ void bi_suggest_names(Interp *I, void (*fn)(void *, const char *), void *ud)
         for (const BiConst *c = d->consts; c->name; c++)
             fn(ud, c->name);
     }
-    (void)I;
+    for (const BiConst *c = I->reg->bgi; c && c->name; c++)
+        fn(ud, c->name);
 }
 
 /* {====== Argument checks ======} */
@@ -576,6 +610,78 @@ void bi_point(BiArgs *a, int i, double *x, double *y)
     *y = it[1].as.num;
 }
 
+double *bi_points_buffer(Interp *I, size_t n)
+{
+    size_t want = 2 * n + 2;
+    if (want > I->cap_scratch_d) {
+        size_t ncap = I->cap_scratch_d ? I->cap_scratch_d : 64;
+        while (ncap < want)
+            ncap *= 2;
+        I->scratch_d = gfx_realloc(I, I->scratch_d, sizeof(double) * I->cap_scratch_d,
+                                   sizeof(double) * ncap);
+        I->cap_scratch_d = ncap;
+    }
+    return I->scratch_d;
+}
+
+int *bi_scratch_ints(Interp *I, size_t n)
+{
+    if (n > I->cap_scratch_i) {
+        size_t ncap = I->cap_scratch_i ? I->cap_scratch_i : 64;
+        while (ncap < n)
+            ncap *= 2;
+        I->scratch_i = gfx_realloc(I, I->scratch_i, sizeof(int) * I->cap_scratch_i,
+                                   sizeof(int) * ncap);
+        I->cap_scratch_i = ncap;
+    }
+    return I->scratch_i;
+}
+
+static bool coord(Value v, double *out)
+{
+    if (v.type != VAL_NUM || !isfinite(v.as.num))
+        return false;
+    *out = v.as.num;
+    return true;
+}
+
+double *bi_points(Interp *I, BiArgs *a, int i, int *n)
+{
+    Value v = a->v[i];
+    const Value *it = val_is(v, OBJ_LIST) ? AS_LIST(v)->items : AS_TUPLE(v)->items;
+    int len = val_is(v, OBJ_LIST) ? AS_LIST(v)->len : AS_TUPLE(v)->len;
+    bool flat = len == 0 || it[0].type == VAL_NUM;
+    if (flat && len % 2)
+        bi_arg_error(I, a, i, "a flat list of coordinates needs an even count, got %d", len);
+    int count = flat ? len / 2 : len;
+    double *xy = bi_points_buffer(I, (size_t)count);
+    for (int k = 0; k < count; k++) {
+        bool ok;
+        if (flat) {
+            ok = coord(it[2 * k], &xy[2 * k]) && coord(it[2 * k + 1], &xy[2 * k + 1]);
+        } else {
+            Value p = it[k];
+            ok = val_is(p, OBJ_TUPLE) && AS_TUPLE(p)->len == 2 &&
+                 coord(AS_TUPLE(p)->items[0], &xy[2 * k]) &&
+                 coord(AS_TUPLE(p)->items[1], &xy[2 * k + 1]);
+        }
+        if (!ok)
+            bi_arg_error(I, a, i, "point %d is not a pair of finite numbers", k + 1);
+    }
+    *n = count;
+    return xy;
+}
+
+TxtFonts *bi_fonts(Interp *I)
+{
+    if (!I->fonts) {
+        I->fonts = txt_fonts_new(&I->rs, NULL);
+        if (!I->fonts)
+            interp_rs_fail(I, RS_ERR);
+    }
+    return I->fonts;
+}
+
 int bi_run_block(Interp *I, BiArgs *a)
 {
     const Ast *call = I->cur_call;
@@ -615,7 +721,6 @@ static void write_consts(FILE *f, const BiConst *c, bool md)
 
 void bi_write_reference(Interp *I, FILE *f, bool md)
 {
-    (void)I;
     if (md)
         fputs("# gfxlab builtins\n\nGenerated by `gfxlab --list-builtins --markdown` from the "
               "builtin tables; do not edit by hand.\n\nSignatures read `name:type=default`; "
@@ -629,6 +734,10 @@ void bi_write_reference(Interp *I, FILE *f, bool md)
         if (d->consts[0].name) {
             fputs(md ? "\n### Constants\n" : "\n Constants:", f);
             write_consts(f, d->consts, md);
+        }
+        if (d->fns == bi_draw_table && I->reg->bgi) {
+            fputs(md ? "\n### Constants\n" : "\n Constants:", f);
+            write_consts(f, I->reg->bgi, md);
         }
     }
 }

@@ -83,6 +83,8 @@ extern const Builtin bi_core_table[];
 extern const BiConst bi_core_consts[];
 extern const Builtin bi_canvas_table[];
 extern const BiConst bi_canvas_consts[];
+extern const Builtin bi_xform_table[];
+extern const Builtin bi_draw_table[];
 
 /* {====== Helpers for builtin bodies ======} */
 
@@ -111,6 +113,24 @@ void bi_point(BiArgs *a, int i, double *x, double *y);
 /* C's double -> int conversion (toward zero) after snapping values within
  * 1e-9 of an integer, so 49.99999999999999 counts as 50. */
 double bi_to_int(double x);
+
+/* Points of argument i — a flat list [x1, y1, x2, y2, ...] or a list of
+ * (x, y) — as 2n doubles in the interpreter's scratch buffer (valid until
+ * the next call); *n receives the count. Non-finite values are an error. */
+double *bi_points(Interp *I, BiArgs *a, int i, int *n);
+
+/* The scratch coordinate buffer with room for n points. */
+double *bi_points_buffer(Interp *I, size_t n);
+
+/* A scratch array of n ints (valid until the next call). */
+int *bi_scratch_ints(Interp *I, size_t n);
+
+/* The font cache, loaded on first use. */
+TxtFonts *bi_fonts(Interp *I);
+
+/* BGI colours <-> colour values. */
+BgiColor bi_to_bgi(Color c);
+Value bi_from_bgi(Interp *I, BgiColor c);
 
 /* Run the call's trailing block in the caller's scope. Returns the exit
  * status (EV_NORMAL, EV_BREAK, EV_CONTINUE, EV_RETURN). */

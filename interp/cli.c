@@ -49,6 +49,7 @@ static const char usage_text[] =
     "  -D NAME=VALUE       define NAME for the script; a top-level 'let NAME = ...'\n"
     "                      keeps this value (VALUE: number, true/false, #colour or text)\n"
     "  --check             parse and resolve only; report the first error\n"
+    "  -i, --repl          the interactive prompt even when input is not a terminal\n"
     "  --frame N           render only frame N of a timeline, as a PNG\n"
     "  --max-steps N       stop after N steps (default 100000000)\n"
     "  --max-depth N       at most N nested calls (default 1000, at most 100000)\n"
@@ -165,6 +166,8 @@ static int parse_flag(Options *o, const char *a, bool *handled)
         o->check_only = true;
     else if (strcmp(a, "-q") == 0 || strcmp(a, "--quiet") == 0)
         o->quiet = true;
+    else if (strcmp(a, "-i") == 0 || strcmp(a, "--repl") == 0)
+        o->repl = true;
     else
         *handled = false;
     return 0;
@@ -423,8 +426,7 @@ static int repl(Interp *I, const Options *o)
         len = 0;
     }
     free(buf);
-    if (!o->quiet && isatty(0))
-        putchar('\n');
+    putchar('\n'); /* end the last prompt's line */
     return EXIT_OK;
 }
 
@@ -493,7 +495,7 @@ static int run_job(Options *o)
         rc = check_only(I, o);
     else if (o->script)
         rc = run_file(I, o);
-    else if (isatty(0))
+    else if (o->repl || isatty(0))
         rc = repl(I, o);
     else {
         o->script = "-";

@@ -193,16 +193,41 @@ static Value list_concat(Interp *I, Value a, Value b)
     return out;
 }
 
+void ev_uniform3(double k, double m[16])
+{
+    memset(m, 0, sizeof(double) * 16);
+    m[0] = m[5] = m[10] = k;
+    m[15] = 1;
+}
+
+/* The matrix of x in dimension dim (a uniform 2D scale promotes to 3D). */
+static const double *xform_in(const ObjXform *x, int dim, double tmp[16])
+{
+    if (x->dim == dim)
+        return x->m;
+    ev_uniform3(x->m[0], tmp);
+    return tmp;
+}
+
 static Value xform_mul(Interp *I, const Ast *n, Value a, Value b)
 {
     ObjXform *x = AS_XFORM(a);
     if (val_is(b, OBJ_XFORM)) {
         ObjXform *y = AS_XFORM(b);
-        if (x->dim != y->dim)
+        int dim = x->dim > y->dim ? x->dim : y->dim;
+        if ((x->dim != dim && !x->uniform) || (y->dim != dim && !y->uniform))
             rt_error(I, n, "cannot combine a %dD and a %dD transform", x->dim, y->dim);
-        double m[16];
-        ev_mat_mul(x->dim + 1, x->m, y->m, m);
-        return val_xform(I, x->dim, m);
+        double m[16], ta[16], tb[16];
+        ev_mat_mul(dim + 1, xform_in(x, dim, ta), xform_in(y, dim, tb), m);
+        Value out = val_xform(I, dim, m);
+        AS_XFORM(out)->uniform = x->uniform && y->uniform;
+        return out;
+    }
+    if (val_is(b, OBJ_TUPLE) && x->uniform && AS_TUPLE(b)->len == 3) {
+        ObjXform u = *x; /* a uniform scale applied to a 3D point */
+        u.dim = 3;
+        ev_uniform3(x->m[0], u.m);
+        return apply_point(I, &u, AS_TUPLE(b), n);
     }
     if (val_is(b, OBJ_TUPLE))
         return apply_point(I, x, AS_TUPLE(b), n);
@@ -221,6 +246,15 @@ static Value compare_strings(Interp *I, const Ast *n, int op, Value a, Value b)
     case OP_GE: return val_bool(c >= 0);
     default: rt_error(I, n, "bad operator");
     }
+}
+
+static Value binop_slow(Interp *I, const Ast *n, int op, Value a, Value b);
+
+Value ev_binop(Interp *I, const Ast *at, int op, Value a, Value b)
+{
+    if (a.type == VAL_NUM && b.type == VAL_NUM)
+        return num_binop(I, at, op, a.as.num, b.as.num);
+    return binop_slow(I, at, op, a, b);
 }
 
 /* Everything but number-number arithmetic. */
@@ -978,18 +1012,19 @@ void ev_apply_state(Interp *I, Value v, const Ast *at)
 {
     if (val_is(v, OBJ_XFORM)) {
         ObjXform *x = AS_XFORM(v);
-        double m[16];
+        double m[16], u[16];
         if (x->dim == 2) {
             ev_mat_mul(3, I->gs.xf, x->m, m);
             memcpy(I->gs.xf, m, sizeof(double) * 9);
-        } else {
-            ev_mat_mul(4, I->gs.xf3, x->m, m);
+        }
+        if (x->dim == 3 || x->uniform) {
+            ev_mat_mul(4, I->gs.xf3, xform_in(x, 3, u), m);
             memcpy(I->gs.xf3, m, sizeof(double) * 16);
         }
         return;
     }
     if (v.type == VAL_COLOR) {
-        I->gs.color = v.as.color;
+        bgi_setcolor(&I->gs.bgi, bi_to_bgi(v.as.color));
         return;
     }
     if (v.type == VAL_NIL)

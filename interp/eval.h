@@ -39,6 +39,13 @@ void ev_apply_state(Interp *I, Value v, const Ast *at);
 void ev_gpush(Interp *I);
 void ev_gpop(Interp *I, const Ast *at);
 
+/* a op b with every operator rule (numbers, strings, points, transforms);
+ * at is blamed for errors. */
+Value ev_binop(Interp *I, const Ast *at, int op, Value a, Value b);
+
+/* The 4x4 form of a 2D uniform scale (for combining with 3D transforms). */
+void ev_uniform3(double k, double m[16]);
+
 /* 3x3 / 4x4 row-major matrix product out = a * b (out may alias neither). */
 void ev_mat_mul(int n, const double *a, const double *b, double *out);
 

@@ -5,6 +5,7 @@
 #include "eval.h"
 #include "parse.h"
 #include "resolve.h"
+#include "xmath.h"
 
 #include <stdarg.h>
 #include <stdlib.h>
@@ -193,6 +194,10 @@ int interp_pcall(Interp *I, void (*fn)(Interp *, void *), void *ud)
         return 0;
     }
     I->jmp = j.prev;
+    if (I->held) {
+        I->held_free(I, I->held);
+        I->held = NULL;
+    }
     I->sp = sp;
     I->fp = fp;
     I->depth = depth;
@@ -324,13 +329,22 @@ static void identity(double *m, int n)
         m[i] = (i % (n + 1)) == 0 ? 1 : 0;
 }
 
-static void gstate_init(GState *gs)
+static void gstate_init(GState *gs, int w, int h)
 {
-    Color white = {255, 255, 255, 255, 15};
-    gs->color = white;
-    gs->fill = white;
+    memset(gs, 0, sizeof *gs);
+    bgi_state_init(&gs->bgi, w, h);
     identity(gs->xf, 3);
     identity(gs->xf3, 4);
+    Color white = {255, 255, 255, 255, 15};
+    gs->solid_fill = white;
+    gs->solid_edge = white;
+    gs->font_name = "sans";
+}
+
+void interp_reset_state(Interp *I)
+{
+    gstate_init(&I->gs, I->doc_w, I->doc_h);
+    I->ngstack = 0;
 }
 
 Interp *interp_new(const Limits *lim)
@@ -350,9 +364,8 @@ Interp *interp_new(const Limits *lim)
     I->rs.tick_ud = I;
     I->doc_w = 640;
     I->doc_h = 480;
-    I->rng[0] = 0x9E3779B97F4A7C15ull;
-    I->rng[1] = 0xD1B54A32D192ED03ull;
-    gstate_init(&I->gs);
+    xm_seed(I->rng, 0);
+    gstate_init(&I->gs, I->doc_w, I->doc_h);
     I->ret = val_nil();
     if (lim && lim->max_seconds > 0)
         I->deadline = interp_now() + lim->max_seconds;
@@ -373,6 +386,7 @@ void interp_free(Interp *I)
     I->ret = val_nil();
     interp_gc(I); /* frees every object */
     img_doc_free(&I->rs, I->doc);
+    txt_fonts_free(&I->rs, I->fonts);
     bi_registry_free(I);
     for (Source *s = I->sources; s;) {
         Source *next = s->next;
@@ -387,9 +401,17 @@ void interp_free(Interp *I)
     gfx_free(I, I->frames, sizeof(TraceFrame) * (size_t)I->cap_frames);
     gfx_free(I, I->gstack, sizeof(GState) * (size_t)I->cap_gstack);
     sb_free(&I->scratch);
+    gfx_free(I, I->scratch_d, sizeof(double) * I->cap_scratch_d);
+    gfx_free(I, I->scratch_i, sizeof(int) * I->cap_scratch_i);
     free(I->out_dir);
     free(I->script_dir);
     free(I);
+}
+
+void interp_hold(Interp *I, void *p, void (*fn)(Interp *I, void *p))
+{
+    I->held = p;
+    I->held_free = fn;
 }
 
 StrBuf *interp_scratch(Interp *I)

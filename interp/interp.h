@@ -15,9 +15,12 @@
  * it with every object, source and image it holds.
  */
 #include "ast.h"
+#include "bgi.h"
 #include "canvas.h"
 #include "doc.h"
 #include "rs.h"
+#include "text.h"
+#include "text_bgi.h"
 #include "value.h"
 
 #include <setjmp.h>
@@ -73,12 +76,21 @@ typedef struct ErrJmp {
     jmp_buf buf;
 } ErrJmp;
 
+/* 3D drawing styles for solids. */
+typedef enum SolidStyle { SOLID_FILLED = 0, SOLID_WIREFRAME, SOLID_EDGES } SolidStyle;
+
 /* The graphics state saved and restored by with / push / pop. */
 typedef struct GState {
-    Color color;           /* outline / pixel colour (setcolor, color) */
-    Color fill;            /* fill colour (setfillstyle, fill) */
+    BgiState bgi;          /* BGI: colour, fill, line, viewport, CP, text, write mode
+                              (bgi.m is refreshed from xf before every call) */
     double xf[9];          /* current 2D transform, row-major 3x3 */
     double xf3[16];        /* current 3D model transform, row-major 4x4 */
+    TxtStyle text;         /* scalable text (font(), text()); face NULL until first use */
+    const char *font_name; /* the font() family or path (a string constant or source text) */
+    Color solid_fill;      /* colour of 3D solids (fill() sets it too) */
+    bool solid_fill_set;   /* fill() was called: solids use solid_fill, not their defaults */
+    SolidStyle solid_style;/* filled, wireframe, or filled with edges */
+    Color solid_edge;      /* edge colour for SOLID_EDGES and wireframes */
 } GState;
 
 typedef struct Interp Interp;
@@ -127,6 +139,8 @@ struct Interp {
     /* runtime */
     RsCtx rs;              /* allocator and tick hooks into this interpreter */
     ImgDoc *doc;           /* the document (created on first drawing use) */
+    TxtFonts *fonts;       /* FreeType font cache (created on first text use) */
+    TxtBgiHook bgi_hook;   /* stroked BGI fonts drawn through fonts */
     int doc_w, doc_h;      /* size the document will get */
     GState gs;             /* current graphics state */
     GState *gstack;        /* push/pop and with stack */
@@ -140,6 +154,12 @@ struct Interp {
     int nsaved;            /* files written */
     uint64_t rng[2];       /* random() state */
     StrBuf scratch;        /* reusable text buffer (see interp_scratch) */
+    void *held;            /* runtime data being wrapped in a value (see interp_hold) */
+    void (*held_free)(Interp *I, void *p);
+    double *scratch_d;     /* reusable coordinate buffer (bi_points) */
+    size_t cap_scratch_d;
+    int *scratch_i;        /* reusable integer buffer (bi_scratch_ints) */
+    size_t cap_scratch_i;
     /* builtin registry (builtins.c) */
     struct BiRegistry *reg;
 };
@@ -208,6 +228,11 @@ void interp_push(Interp *I, Value v);
 static inline void interp_popn(Interp *I, size_t n) { I->sp -= n; }
 void interp_reserve(Interp *I, size_t n);
 
+/* Hold runtime data p while it is wrapped into a value: if an error is
+ * raised before interp_release, the error boundary frees it with fn. */
+void interp_hold(Interp *I, void *p, void (*fn)(Interp *I, void *p));
+static inline void interp_release(Interp *I) { I->held = NULL; }
+
 /* The interpreter's scratch text buffer, emptied. Use it instead of a
  * local StrBuf when an error may be raised before the text is consumed:
  * it belongs to the interpreter, so a longjmp cannot leak it. Not
@@ -225,6 +250,9 @@ double interp_now(void);
 /* Raise the runtime's failure (ctx->err) as a builtin error; RS_STOP means
  * a limit, which is reported as such. */
 _Noreturn void interp_rs_fail(Interp *I, int rc);
+
+/* Reset the graphics state to its defaults for the current canvas size. */
+void interp_reset_state(Interp *I);
 
 /* The document, created at the current canvas size on first use. */
 ImgDoc *interp_doc(Interp *I);

@@ -121,6 +121,7 @@ Value val_xform(Interp *I, int dim, const double *m)
 {
     ObjXform *x = (ObjXform *)gfx_new_obj(I, OBJ_XFORM, sizeof(ObjXform));
     x->dim = dim;
+    x->uniform = false;
     memset(x->m, 0, sizeof x->m);
     memcpy(x->m, m, sizeof(double) * (dim == 2 ? 9 : 16));
     return val_obj(&x->obj);
@@ -133,6 +134,70 @@ Value val_native(Interp *I, const NativeKind *kind, void *data, size_t bytes)
     n->data = data;
     n->obj.size += bytes;
     return val_obj(&n->obj);
+}
+
+/* {====== Records ======} */
+
+typedef struct Record {
+    int n;
+    const char *const *names;
+    Value vals[];
+} Record;
+
+static size_t record_size(int n)
+{
+    return sizeof(Record) + sizeof(Value) * (size_t)n;
+}
+
+static void record_free(Interp *I, void *data)
+{
+    gfx_free(I, data, record_size(((Record *)data)->n));
+}
+
+static void record_mark(Interp *I, void *data)
+{
+    Record *r = data;
+    for (int i = 0; i < r->n; i++)
+        interp_mark(I, r->vals[i]);
+}
+
+static const NativeKind record_kind = {"record", record_free, record_mark};
+
+Value val_record(Interp *I, int n, const char *const *names, const Value *vals)
+{
+    Record *r = gfx_alloc(I, record_size(n));
+    r->n = 0;
+    r->names = names;
+    Value v = val_native(I, &record_kind, r, record_size(n));
+    for (int i = 0; i < n; i++)
+        r->vals[i] = vals[i];
+    r->n = n;
+    return v;
+}
+
+bool val_record_get(Value rec, const char *name, Value *out)
+{
+    Record *r = val_native_data(rec, &record_kind);
+    for (int i = 0; r && i < r->n; i++)
+        if (strcmp(r->names[i], name) == 0) {
+            *out = r->vals[i];
+            return true;
+        }
+    return false;
+}
+
+static bool format_record(StrBuf *b, Value v)
+{
+    Record *r = val_native_data(v, &record_kind);
+    if (!r)
+        return false;
+    sb_puts(b, "{");
+    for (int i = 0; i < r->n; i++) {
+        sb_printf(b, "%s%s: ", i ? ", " : "", r->names[i]);
+        val_format(b, r->vals[i], true);
+    }
+    sb_puts(b, "}");
+    return true;
 }
 
 /* {====== Inspection ======} */
@@ -174,6 +239,21 @@ static bool seq_equal(const Value *a, int na, const Value *b, int nb)
     return true;
 }
 
+/* Transforms are equal when every entry agrees to within 1e-9 (relative to
+ * the entry's size): composites computed two ways differ in the last bits. */
+static bool xform_equal(const ObjXform *x, const ObjXform *y)
+{
+    if (x->dim != y->dim)
+        return false;
+    int n = (x->dim + 1) * (x->dim + 1);
+    for (int i = 0; i < n; i++) {
+        double d = fabs(x->m[i] - y->m[i]), s = fmax(1, fmax(fabs(x->m[i]), fabs(y->m[i])));
+        if (!(d <= 1e-9 * s))
+            return false;
+    }
+    return true;
+}
+
 static bool color_num_equal(Color c, double n)
 {
     return c.index != COLOR_RGB && n == (double)c.index;
@@ -198,9 +278,7 @@ static bool obj_equal(Value a, Value b)
     case OBJ_RANGE:
         return AS_RANGE(a)->start == AS_RANGE(b)->start && AS_RANGE(a)->end == AS_RANGE(b)->end &&
                AS_RANGE(a)->step == AS_RANGE(b)->step;
-    case OBJ_XFORM:
-        return AS_XFORM(a)->dim == AS_XFORM(b)->dim &&
-               memcmp(AS_XFORM(a)->m, AS_XFORM(b)->m, sizeof AS_XFORM(a)->m) == 0;
+    case OBJ_XFORM: return xform_equal(AS_XFORM(a), AS_XFORM(b));
     case OBJ_BUILTIN:
         return ((ObjBuiltin *)x)->bi == ((ObjBuiltin *)y)->bi;
     default:
@@ -297,12 +375,11 @@ void val_format_num(char *buf, size_t cap, double n)
         snprintf(buf, cap, "%.0f", n);
         return;
     }
-    /* shortest of 15..17 significant digits that reads back exactly */
-    for (int prec = 15; prec <= 17; prec++) {
-        snprintf(buf, cap, "%.*g", prec, n);
-        if (strtod(buf, NULL) == n)
-            return;
-    }
+    /* 14 significant digits, as Lua prints: floating-point noise such as
+     * 150.00000000000003 from a rotation shows as 150 */
+    snprintf(buf, cap, "%.14g", n);
+    if (strcmp(buf, "-0") == 0)
+        snprintf(buf, cap, "0");
 }
 
 static void format_seq(StrBuf *b, const Value *items, int n, const char *open, const char *close)
@@ -374,7 +451,10 @@ static void format_obj(StrBuf *b, Value v, bool quote)
     case OBJ_XFORM: format_matrix(b, AS_XFORM(v)); break;
     case OBJ_FN: sb_printf(b, "<fn %s>", AS_FN(v)->name); break;
     case OBJ_BUILTIN: sb_printf(b, "<builtin %s>", ((ObjBuiltin *)v.as.obj)->bi->name); break;
-    case OBJ_NATIVE: bi_format_native(b, v); break;
+    case OBJ_NATIVE:
+        if (!format_record(b, v))
+            bi_format_native(b, v);
+        break;
     }
 }
 

@@ -88,6 +88,7 @@ typedef struct ObjRange {
 typedef struct ObjXform {
     Obj obj;
     int dim;         /* 2 (3x3 matrix) or 3 (4x4 matrix) */
+    bool uniform;    /* a 2D uniform scale(k): applies to 3D solids as well */
     double m[16];    /* row-major; for dim 2 the first 9 entries */
 } ObjXform;
 
@@ -153,6 +154,13 @@ Value val_point3(Interp *I, double x, double y, double z);
 Value val_range(Interp *I, double start, double end, double step);
 Value val_xform(Interp *I, int dim, const double *m);
 Value val_native(Interp *I, const NativeKind *kind, void *data, size_t bytes);
+
+/* A record: a fixed set of named fields (getviewsettings(), stats(), ...).
+ * names must be string constants; vals are copied. Fields read as r.name. */
+Value val_record(Interp *I, int n, const char *const *names, const Value *vals);
+
+/* The field called name of a record, or false if it has none. */
+bool val_record_get(Value rec, const char *name, Value *out);
 
 /* Append to a list (grows through the funnel). */
 void val_list_push(Interp *I, ObjList *l, Value v);

@@ -28,13 +28,13 @@ static void test_numbers(void)
     val_format_num(b, sizeof b, 0.1);
     CHECK_STR(b, "0.1");
     val_format_num(b, sizeof b, 1.0 / 3);
-    CHECK_STR(b, "0.3333333333333333");
+    CHECK_STR(b, "0.33333333333333");
     val_format_num(b, sizeof b, -0.0);
     CHECK_STR(b, "0");
     val_format_num(b, sizeof b, 1e300);
     CHECK_STR(b, "1e+300");
     val_format_num(b, sizeof b, 123456789012345678.0);
-    CHECK_STR(b, "1.2345678901234568e+17");
+    CHECK_STR(b, "1.2345678901235e+17");
 }
 
 /* Values built inside a protected call (allocation may raise). */
