@@ -151,21 +151,24 @@ int bi_save_png(Interp *I, const char *path)
     return rc;
 }
 
+/* save(path, ...): PNG (bi_io.c: colour type, optimize, colors, max_kb,
+ * one layer) or GIF (bi_anim.c: the timeline's frames, or the canvas). */
 static Value bi_save(Interp *I, BiArgs *a)
 {
     const char *path = bi_str(a, 0);
     if (!path[0])
         bi_arg_error(I, a, 0, "file name must not be empty");
     const char *ext = extension(path);
-    if (strcasecmp(ext, ".png") != 0)
-        bi_arg_error(I, a, 0, "cannot save '%s': unsupported file type '%s' (use .png)", path,
-                     ext[0] ? ext : "(none)");
+    bool png = strcasecmp(ext, ".png") == 0, gif = strcasecmp(ext, ".gif") == 0;
+    if (!png && !gif)
+        bi_arg_error(I, a, 0, "cannot save '%s': unsupported file type '%s' (use .png or .gif)",
+                     path, ext[0] ? ext : "(none)");
     char full[4096];
     bi_path_out(I, path, full, sizeof full);
-    if (bi_save_png(I, full) != RS_OK) {
-        const Ast *at = a->node[0];
-        interp_raise(I, 74, at, "save: %s", I->rs.err);
-    }
+    if (png)
+        bi_io_save_png(I, a, full);
+    else
+        bi_anim_save_gif(I, a, full);
     I->saved = true;
     I->nsaved++;
     return val_nil();
@@ -177,8 +180,12 @@ const Builtin bi_canvas_table[] = {
     {"background", bi_background, "color:color", "Fill the current layer with a colour."},
     {"getmaxx", bi_getmaxx, "", "The largest x coordinate (width - 1)."},
     {"getmaxy", bi_getmaxy, "", "The largest y coordinate (height - 1)."},
-    {"save", bi_save, "path:str",
-     "Write the canvas to a PNG file (relative paths go to the output directory)."},
+    {"save", bi_save,
+     "path:str, colors:int?, dither:any?, optimize:bool=false, max_kb:num?, layer:str?, "
+     "loop:bool|int?, delay:num?",
+     "Write a PNG (the composite, or one layer; colors: N quantizes, optimize: true finds the "
+     "smallest lossless file, max_kb: the best quality that fits) or a GIF (the timeline's "
+     "frames, loop: true forever or a count). Relative paths go to the output directory."},
     {NULL, NULL, NULL, NULL},
 };
 

@@ -24,6 +24,12 @@ static const BiDomain domains[] = {
     {"Canvas and output", bi_canvas_table, bi_canvas_consts},
     {"Transforms (2D and 3D)", bi_xform_table, bi_no_consts},
     {"BGI drawing (graphics.h) and raster algorithms", bi_draw_table, bi_no_consts},
+    {"Text (FreeType)", bi_text_table, bi_no_consts},
+    {"3D solids, camera and hidden-surface removal", bi_3d_table, bi_3d_consts},
+    {"Images: loading, layers, masks, blending, adjustments, filters, colour modes", bi_img_table,
+     bi_img_consts},
+    {"Images for the web: resizing, quantizing, optimizing, web pages", bi_io_table, bi_io_consts},
+    {"Animation: timelines, tweens, clips, GIF", bi_anim_table, bi_anim_consts},
     {NULL, NULL, NULL},
 };
 
@@ -210,6 +216,29 @@ static void parse_spec(Interp *I, BiSpec *sp, const Builtin *bi, char **buf)
     sp->n = n;
     for (int i = 0; i < n && sp->params; i++)
         parse_param(I, &sp->params[i], parts[i]);
+}
+
+/* {====== Domains ======} */
+
+int bi_domains_init(Interp *I)
+{
+    return bi_3d_init(I) || bi_img_init(I) || bi_anim_init(I) || bi_io_init(I);
+}
+
+void bi_domains_free(Interp *I)
+{
+    bi_io_free(I);
+    bi_anim_free(I);
+    bi_img_free(I);
+    bi_3d_free(I);
+}
+
+void bi_domains_mark(Interp *I)
+{
+    bi_3d_mark(I);
+    bi_img_mark(I);
+    bi_anim_mark(I);
+    bi_io_mark(I);
 }
 
 /* {====== Registry ======} */

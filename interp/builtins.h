@@ -60,6 +60,35 @@ typedef struct BiConst {
     const char *doc;                  /* group name shown in the docs */
 } BiConst;
 
+/* {====== Domains ======}
+ * Each domain file may keep state in Interp (I->d3, I->img, I->anim, I->io):
+ * bi_domains_init runs each domain's init at interp_new (nonzero = failure;
+ * no language errors may be raised there), bi_domains_free its free at
+ * interp_free (before the objects are collected), bi_domains_mark its mark
+ * during every collection (mark the Values the state holds). */
+int bi_domains_init(Interp *I);
+void bi_domains_free(Interp *I);
+void bi_domains_mark(Interp *I);
+
+int bi_3d_init(Interp *I);
+void bi_3d_free(Interp *I);
+void bi_3d_mark(Interp *I);
+int bi_img_init(Interp *I);
+void bi_img_free(Interp *I);
+void bi_img_mark(Interp *I);
+int bi_anim_init(Interp *I);
+void bi_anim_free(Interp *I);
+void bi_anim_mark(Interp *I);
+int bi_io_init(Interp *I);
+void bi_io_free(Interp *I);
+void bi_io_mark(Interp *I);
+
+/* save(path, ...) dispatches on the extension to these (bi_io.c, bi_anim.c):
+ * a is save()'s arguments (see its signature in bi_canvas.c), full the path
+ * already resolved against the output directory. They raise on error. */
+void bi_io_save_png(Interp *I, BiArgs *a, const char *full);
+void bi_anim_save_gif(Interp *I, BiArgs *a, const char *full);
+
 /* {====== Registry ======} */
 
 /* Build the name tables (called by interp_new). */
@@ -85,6 +114,15 @@ extern const Builtin bi_canvas_table[];
 extern const BiConst bi_canvas_consts[];
 extern const Builtin bi_xform_table[];
 extern const Builtin bi_draw_table[];
+extern const Builtin bi_text_table[];
+extern const Builtin bi_3d_table[];
+extern const BiConst bi_3d_consts[];
+extern const Builtin bi_img_table[];
+extern const BiConst bi_img_consts[];
+extern const Builtin bi_io_table[];
+extern const BiConst bi_io_consts[];
+extern const Builtin bi_anim_table[];
+extern const BiConst bi_anim_consts[];
 
 /* {====== Helpers for builtin bodies ======} */
 

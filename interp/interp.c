@@ -139,6 +139,7 @@ void interp_gc(Interp *I)
     for (int i = 0; i < I->nglobals; i++)
         mark_value(I, I->globals[i].value);
     mark_value(I, I->ret);
+    bi_domains_mark(I);
     size_t live = 0;
     Obj **link = &I->objects;
     while (*link) {
@@ -339,6 +340,8 @@ static void gstate_init(GState *gs, int w, int h)
     gs->solid_fill = white;
     gs->solid_edge = white;
     gs->font_name = "sans";
+    static const uint8_t white4[4] = {255, 255, 255, 255};
+    txt_style_init(&gs->text, NULL, 16, rs_paint_rgba(white4, RS_OP_COPY));
 }
 
 void interp_reset_state(Interp *I)
@@ -370,7 +373,7 @@ Interp *interp_new(const Limits *lim)
     if (lim && lim->max_seconds > 0)
         I->deadline = interp_now() + lim->max_seconds;
     bi_registry_init(I);
-    if (!I->out_dir || !I->script_dir || !I->reg) {
+    if (!I->out_dir || !I->script_dir || !I->reg || bi_domains_init(I) != 0) {
         interp_free(I);
         return NULL;
     }
@@ -384,6 +387,7 @@ void interp_free(Interp *I)
     I->sp = 0;
     I->nglobals = 0;
     I->ret = val_nil();
+    bi_domains_free(I);
     interp_gc(I); /* frees every object */
     img_doc_free(&I->rs, I->doc);
     txt_fonts_free(&I->rs, I->fonts);

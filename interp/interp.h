@@ -162,6 +162,11 @@ struct Interp {
     size_t cap_scratch_i;
     /* builtin registry (builtins.c) */
     struct BiRegistry *reg;
+    /* per-domain state, owned by each domain's bi_*.c (NULL until used) */
+    struct Bi3D *d3;       /* bi_3d.c: the scene, camera, last render's stats */
+    struct BiImg *img;     /* bi_img.c: selection, fade snapshot, ... */
+    struct BiAnim *anim;   /* bi_anim.c: timelines, clips, pending GIF */
+    struct BiIO *io;       /* bi_io.c: web page and optimization state */
 };
 
 /* {====== Life cycle ======} */
