@@ -131,6 +131,26 @@ static Value bi_getmaxy(Interp *I, BiArgs *a)
     return val_num(I->doc ? I->doc->h - 1 : I->doc_h - 1);
 }
 
+/* canvas_hash(): FNV-1a (64 bit) of the composite's RGBA bytes, as 16 hex
+ * digits — a golden value for tests and graders. */
+static Value bi_canvas_hash(Interp *I, BiArgs *a)
+{
+    (void)a;
+    RsImage *im = img_doc_composite(&I->rs, interp_doc(I));
+    if (!im)
+        interp_rs_fail(I, RS_ERR);
+    uint64_t h = 1469598103934665603ULL;
+    for (int y = 0; y < im->h; y++) {
+        const uint8_t *p = rs_px(im, 0, y);
+        for (size_t k = 0; k < (size_t)im->w * 4; k++) {
+            h ^= p[k];
+            h *= 1099511628211ULL;
+        }
+    }
+    rs_image_free(&I->rs, im);
+    return val_strf(I, "%016llx", (unsigned long long)h);
+}
+
 /* {====== Saving ======} */
 
 static const char *extension(const char *path)
@@ -178,6 +198,8 @@ const Builtin bi_canvas_table[] = {
     {"canvas", bi_canvas, "w:int=640, h:int=480",
      "Start a new black canvas of w x h pixels (the default canvas is 640x480)."},
     {"background", bi_background, "color:color", "Fill the current layer with a colour."},
+    {"canvas_hash", bi_canvas_hash, "",
+     "A 64-bit FNV-1a hash of the canvas pixels as 16 hex digits (golden values in tests)."},
     {"getmaxx", bi_getmaxx, "", "The largest x coordinate (width - 1)."},
     {"getmaxy", bi_getmaxy, "", "The largest y coordinate (height - 1)."},
     {"save", bi_save,

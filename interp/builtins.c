@@ -451,7 +451,14 @@ static bool fits(Value *v, uint32_t t)
         return false;
     case VAL_NIL: return (t & T_NIL) != 0;
     case VAL_BOOL: return (t & T_BOOL) != 0;
-    case VAL_COLOR: return (t & T_COLOR) != 0;
+    case VAL_COLOR:
+        if (t & T_COLOR)
+            return true;
+        if ((t & T_INT) && v->as.color.index != COLOR_RGB) {
+            *v = val_num(v->as.color.index); /* setpalette(RED, 62): RED is 4, as in C */
+            return true;
+        }
+        return false;
     default: break;
     }
     switch (v->as.obj->type) {
@@ -485,6 +492,12 @@ static void check_type(Interp *I, BiArgs *a, int i, const BiParam *p)
     }
     char want[160];
     type_list(want, sizeof want, p->types);
+    if ((p->types & T_COLOR) && v->type == VAL_NUM) {
+        char num[32];
+        val_format_num(num, sizeof num, v->as.num);
+        bi_arg_error(I, a, i, "%s expected (a BGI colour number is a whole number >= 0), got %s",
+                     want, num);
+    }
     bi_arg_error(I, a, i, "%s expected, got %s", want, val_type_name(*v));
 }
 
