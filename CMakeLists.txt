@@ -10,6 +10,7 @@ endif()
 
 option(GFX_WERROR "Treat warnings in hand-written code as errors" OFF)
 option(GFX_SANITIZE "Build with AddressSanitizer and UBSan (no recovery)" OFF)
+option(GFX_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 # Same output bytes at every optimization level and with every compiler.
 add_compile_options(-ffp-contract=off -fno-fast-math)
@@ -18,6 +19,11 @@ if(GFX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+if(GFX_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -g)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 set(GFX_WARN -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
@@ -78,6 +84,12 @@ endif()
 add_executable(gfxlab ${CMAKE_SOURCE_DIR}/interp/main.c)
 target_compile_options(gfxlab PRIVATE ${GFX_WARN})
 target_link_libraries(gfxlab PRIVATE gfx_interp)
+
+if(GFX_FUZZ)
+  add_executable(fuzz_script ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_script.c)
+  target_link_libraries(fuzz_script PRIVATE gfx_interp)
+  target_link_options(fuzz_script PRIVATE -fsanitize=fuzzer)
+endif()
 
 # ---- tests ----
 enable_testing()

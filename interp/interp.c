@@ -372,8 +372,11 @@ Interp *interp_new(const Limits *lim)
     I->ret = val_nil();
     if (lim && lim->max_seconds > 0)
         I->deadline = interp_now() + lim->max_seconds;
+    /* a stack from the start: &I->stack[sp] is then always a valid address */
+    I->stack = interp_alloc(I, NULL, 0, sizeof(Value) * 256);
+    I->cap = I->stack ? 256 : 0;
     bi_registry_init(I);
-    if (!I->out_dir || !I->script_dir || !I->reg || bi_domains_init(I) != 0) {
+    if (!I->stack || !I->out_dir || !I->script_dir || !I->reg || bi_domains_init(I) != 0) {
         interp_free(I);
         return NULL;
     }

@@ -40,7 +40,11 @@
 
 #define BLUR_MAX_STAGES 3
 #define BLUR_MAX_TAPS 64
-_Static_assert(2 * (int)(3 * FLT_GAUSS_EXACT_MAX) + 2 <= BLUR_MAX_TAPS,
+/* The exact kernel reaches 3 sigma each side (plus a pad); with
+ * FLT_GAUSS_EXACT_MAX = 10 that is 62 taps. (An integer copy of the limit:
+ * a cast of a floating constant is not a constant expression for clang.) */
+#define BLUR_EXACT_MAX_INT 10
+_Static_assert(2 * 3 * BLUR_EXACT_MAX_INT + 2 <= BLUR_MAX_TAPS,
                "the exact kernel's taps (plus a pad) must fit BLUR_MAX_TAPS");
 
 typedef enum { ST_EXACT, ST_BOX } StageKind;
