@@ -9,24 +9,71 @@
 #include <string.h>
 #include <sys/stat.h>
 
-/* {====== Paths ======} */
+/* {====== Paths ======}
+ * Relative paths read from the script's directory (the input folder) and
+ * write to the output directory. In the sandbox (--sandbox, for graders)
+ * a path must be relative, without "..", and must resolve — through any
+ * symbolic links — inside its folder. */
 
-static void join_path(const char *dir, const char *path, char *buf, size_t cap)
+static void join_path(Interp *I, const char *dir, const char *path, char *buf, size_t cap)
 {
-    if (path[0] == '/' || !dir[0])
-        snprintf(buf, cap, "%s", path);
-    else
-        snprintf(buf, cap, "%s/%s", dir, path);
+    int n = path[0] == '/' || !dir[0] ? snprintf(buf, cap, "%s", path)
+                                      : snprintf(buf, cap, "%s/%s", dir, path);
+    if (n < 0 || (size_t)n >= cap)
+        bi_error(I, "path too long: '%.60s...'", path);
+}
+
+static bool has_dotdot(const char *p)
+{
+    for (const char *s = p; (s = strstr(s, "..")); s += 2)
+        if ((s == p || s[-1] == '/') && (s[2] == 0 || s[2] == '/'))
+            return true;
+    return false;
+}
+
+/* Is the existing path `real` inside the folder dir? */
+static bool inside(const char *dir, const char *real)
+{
+    char rd[4096];
+    if (!realpath(dir[0] ? dir : ".", rd))
+        return false;
+    size_t n = strlen(rd);
+    return strncmp(real, rd, n) == 0 && (real[n] == '/' || real[n] == 0 || (n == 1 && rd[0] == '/'));
+}
+
+static void sandbox_check(Interp *I, const char *dir, const char *path, const char *full, bool write)
+{
+    if (!I->sandbox)
+        return;
+    if (path[0] == '/' || has_dotdot(path))
+        bi_error(I, "'%s' is outside the %s folder (the sandbox allows relative paths without '..')",
+                 path, write ? "output" : "input");
+    char real[4096], parent[4096];
+    snprintf(parent, sizeof parent, "%s", full);
+    char *slash = strrchr(parent, '/');
+    const char *probe = full;
+    if (write) { /* the file may not exist yet: check its directory */
+        if (slash)
+            *slash = 0;
+        else
+            snprintf(parent, sizeof parent, ".");
+        probe = parent;
+    }
+    if (realpath(probe, real) && !inside(dir, real))
+        bi_error(I, "'%s' leads outside the %s folder (through a link)", path,
+                 write ? "output" : "input");
 }
 
 void bi_path_in(Interp *I, const char *path, char *buf, size_t cap)
 {
-    join_path(I->script_dir, path, buf, cap);
+    join_path(I, I->script_dir, path, buf, cap);
+    sandbox_check(I, I->script_dir, path, buf, false);
 }
 
 void bi_path_out(Interp *I, const char *path, char *buf, size_t cap)
 {
-    join_path(I->out_dir, path, buf, cap);
+    join_path(I, I->out_dir, path, buf, cap);
+    sandbox_check(I, I->out_dir, path, buf, true);
 }
 
 /* {====== Natives and fields ======} */
@@ -189,6 +236,7 @@ static Value bi_save(Interp *I, BiArgs *a)
         bi_io_save_png(I, a, full);
     else
         bi_anim_save_gif(I, a, full);
+    interp_note_output(I, full);
     I->saved = true;
     I->nsaved++;
     return val_nil();

@@ -4,6 +4,7 @@
 #include "builtins.h"
 #include "diag.h"
 #include "interp.h"
+#include "png_io.h"
 
 #include <errno.h>
 #include <math.h>
@@ -35,7 +36,8 @@ typedef struct Options {
     Define defs[64];
     int ndefs;
     Limits lim;
-    bool list_builtins, markdown, repl, quiet, check_only;
+    bool list_builtins, markdown, repl, quiet, check_only, sandbox;
+    const char *report;     /* --report FILE: a JSON summary of the run */
     long frame;             /* --frame N, -1 = all */
 } Options;
 
@@ -50,6 +52,10 @@ static const char usage_text[] =
     "                      keeps this value (VALUE: number, true/false, #colour or text)\n"
     "  --check             parse and resolve only; report the first error\n"
     "  -i, --repl          the interactive prompt even when input is not a terminal\n"
+    "  --sandbox           for graders: files are read only inside the script's folder\n"
+    "                      and written only inside the output folder (relative paths,\n"
+    "                      no '..', no links out); default time limit 10 s\n"
+    "  --report FILE       write a JSON summary of the run (status, error, outputs)\n"
     "  --frame N           render only frame N of a timeline, as a PNG\n"
     "  --max-steps N       stop after N steps (default 100000000)\n"
     "  --max-depth N       at most N nested calls (default 1000, at most 100000)\n"
@@ -138,6 +144,10 @@ static int parse_option(Options *o, int argc, char **argv, int *i)
         if (!next)
             return bad_usage("option %s needs a directory", a);
         o->out_dir = next;
+    } else if (strcmp(a, "--report") == 0) {
+        if (!next)
+            return bad_usage("option %s needs a file name", a);
+        o->report = next;
     } else if (strcmp(a, "-D") == 0) {
         int rc = parse_define(o, next);
         if (rc)
@@ -168,6 +178,8 @@ static int parse_flag(Options *o, const char *a, bool *handled)
         o->quiet = true;
     else if (strcmp(a, "-i") == 0 || strcmp(a, "--repl") == 0)
         o->repl = true;
+    else if (strcmp(a, "--sandbox") == 0)
+        o->sandbox = true;
     else
         *handled = false;
     return 0;
@@ -297,22 +309,58 @@ static void stem_of(const char *path, char *buf, size_t cap)
         *dot = 0;
 }
 
+typedef struct SaveJob {
+    const char *path;
+    int rc;
+} SaveJob;
+
+static void save_protected(Interp *I, void *ud)
+{
+    SaveJob *j = ud;
+    j->rc = bi_save_png(I, j->path);
+}
+
+/* Write the canvas to path, inside the error boundary (composing the
+ * layers may run out of memory). Returns 0, or an exit code after
+ * printing why. */
+static int save_canvas(Interp *I, const char *path)
+{
+    SaveJob j = {path, RS_OK};
+    int rc = interp_pcall(I, save_protected, &j);
+    if (rc) {
+        diag_print(stderr, &I->err);
+        return rc;
+    }
+    if (j.rc != RS_OK) {
+        diag_plain(stderr, "%s", I->rs.err);
+        return EXIT_IO;
+    }
+    interp_note_output(I, path);
+    return EXIT_OK;
+}
+
+/* The output directory's path for a file name. */
+static void out_path(Interp *I, const char *file, char *buf, size_t cap)
+{
+    if (I->out_dir[0])
+        snprintf(buf, cap, "%s/%s", I->out_dir, file);
+    else
+        snprintf(buf, cap, "%s", file);
+}
+
 /* A script that drew but saved nothing leaves NAME.png. */
 static int implicit_save(Interp *I, const Options *o, const char *name)
 {
     if (!I->touched || I->saved)
         return EXIT_OK;
-    char stem[256], file[300], full[4096];
+    char stem[256], file[300], full[4400];
     stem_of(name, stem, sizeof stem);
     snprintf(file, sizeof file, "%s.png", stem);
-    bi_path_out(I, file, full, sizeof full);
-    if (bi_save_png(I, full) != RS_OK) {
-        diag_plain(stderr, "%s", I->rs.err);
-        return EXIT_IO;
-    }
-    if (!o->quiet)
+    out_path(I, file, full, sizeof full);
+    int rc = save_canvas(I, full);
+    if (rc == EXIT_OK && !o->quiet)
         fprintf(stderr, "gfxlab: wrote %s\n", full);
-    return EXIT_OK;
+    return rc;
 }
 
 static int run_source(Interp *I, const Options *o, const char *name, char *text, size_t len)
@@ -384,9 +432,9 @@ static void repl_preview(Interp *I, const Options *o, bool *told)
 {
     if (!I->touched)
         return;
-    char full[4096];
-    bi_path_out(I, "gfxlab-repl.png", full, sizeof full);
-    if (bi_save_png(I, full) == RS_OK && !*told && !o->quiet) {
+    char full[4400];
+    out_path(I, "gfxlab-repl.png", full, sizeof full);
+    if (save_canvas(I, full) == EXIT_OK && !*told && !o->quiet) {
         fprintf(stderr, "(the canvas is written to %s after every line)\n", full);
         *told = true;
     }
@@ -448,6 +496,7 @@ static int setup(Interp *I, const Options *o)
         free(I->out_dir);
         I->out_dir = strdup(o->out_dir);
     }
+    I->sandbox = o->sandbox;
     apply_defines(I, o);
     return 0;
 }
@@ -475,8 +524,78 @@ static int check_only(Interp *I, const Options *o)
     return rc;
 }
 
+/* {====== JSON report (for graders) ======} */
+
+static void json_str(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+        if (*p == '"' || *p == '\\')
+            fprintf(f, "\\%c", *p);
+        else if (*p < 0x20)
+            fprintf(f, "\\u%04x", *p);
+        else
+            fputc(*p, f);
+    }
+    fputc('"', f);
+}
+
+static const char *status_name(int rc)
+{
+    switch (rc) {
+    case EXIT_OK: return "ok";
+    case EXIT_USAGE: return "usage_error";
+    case EXIT_SYNTAX: return "syntax_error";
+    case EXIT_IO: return "io_error";
+    default: return "runtime_error";
+    }
+}
+
+static void write_error(FILE *f, const ErrorInfo *e)
+{
+    fputs("{\"message\": ", f);
+    json_str(f, e->msg);
+    if (e->src && e->loc.first_line > 0) {
+        fputs(", \"file\": ", f);
+        json_str(f, e->src->name);
+        fprintf(f, ", \"line\": %d, \"column\": %d", e->loc.first_line, e->loc.first_column);
+    }
+    fputs("}", f);
+}
+
+/* The report: what a grader needs without parsing the script's output. */
+static void write_report(const Options *o, Interp *I, int rc, double seconds)
+{
+    char *tmp;
+    RsCtx ctx;
+    rs_ctx_init(&ctx);
+    FILE *f = rs_atomic_open(&ctx, o->report, &tmp);
+    if (!f) {
+        diag_plain(stderr, "%s", ctx.err);
+        return;
+    }
+    fputs("{\"script\": ", f);
+    json_str(f, o->script ? o->script : "<-e>");
+    fprintf(f, ", \"status\": \"%s\", \"exit_code\": %d, \"error\": ", status_name(rc), rc);
+    if (rc && I && I->err.msg[0])
+        write_error(f, &I->err);
+    else
+        fputs("null", f);
+    fputs(", \"outputs\": [", f);
+    for (int i = 0; I && i < I->noutputs; i++) {
+        fputs(i ? ", " : "", f);
+        json_str(f, I->outputs[i]);
+    }
+    fprintf(f, "], \"steps\": %llu, \"peak_memory_bytes\": %zu, \"seconds\": %.3f}\n",
+            I ? (unsigned long long)I->steps : 0ull, I ? I->mem_peak : 0, seconds);
+    rs_atomic_close(&ctx, f, tmp, o->report, true);
+}
+
 static int run_job(Options *o)
 {
+    double t0 = interp_now();
+    if (o->sandbox && o->lim.max_seconds <= 0)
+        o->lim.max_seconds = 10;
     Interp *I = interp_new(&o->lim);
     if (!I) {
         diag_plain(stderr, "out of memory");
@@ -501,6 +620,8 @@ static int run_job(Options *o)
         o->script = "-";
         rc = run_file(I, o);
     }
+    if (o->report)
+        write_report(o, I, rc, interp_now() - t0);
     interp_free(I);
     return rc;
 }

@@ -408,11 +408,29 @@ void interp_free(Interp *I)
     gfx_free(I, I->frames, sizeof(TraceFrame) * (size_t)I->cap_frames);
     gfx_free(I, I->gstack, sizeof(GState) * (size_t)I->cap_gstack);
     sb_free(&I->scratch);
+    for (int i = 0; i < I->noutputs; i++)
+        free(I->outputs[i]);
+    free(I->outputs);
     gfx_free(I, I->scratch_d, sizeof(double) * I->cap_scratch_d);
     gfx_free(I, I->scratch_i, sizeof(int) * I->cap_scratch_i);
     free(I->out_dir);
     free(I->script_dir);
     free(I);
+}
+
+void interp_note_output(Interp *I, const char *path)
+{
+    if (I->noutputs == I->cap_outputs) {
+        int ncap = I->cap_outputs ? I->cap_outputs * 2 : 8;
+        char **no = realloc(I->outputs, sizeof *no * (size_t)ncap);
+        if (!no)
+            return;
+        I->outputs = no;
+        I->cap_outputs = ncap;
+    }
+    char *copy = strdup(path);
+    if (copy)
+        I->outputs[I->noutputs++] = copy;
 }
 
 void interp_hold(Interp *I, void *p, void (*fn)(Interp *I, void *p))

@@ -149,6 +149,9 @@ struct Interp {
     FILE *out;             /* print() goes here */
     char *out_dir;         /* save() resolves relative paths here ("" = cwd) */
     char *script_dir;      /* load() resolves relative paths here */
+    bool sandbox;          /* confine reads and writes to their folders (graders) */
+    char **outputs;        /* every file written, in order (owned strings) */
+    int noutputs, cap_outputs;
     bool touched;          /* the canvas was created or drawn on */
     bool saved;            /* save() wrote the canvas at least once */
     int nsaved;            /* files written */
@@ -255,6 +258,9 @@ double interp_now(void);
 /* Raise the runtime's failure (ctx->err) as a builtin error; RS_STOP means
  * a limit, which is reported as such. */
 _Noreturn void interp_rs_fail(Interp *I, int rc);
+
+/* Record that a file was written (for --report). Never raises. */
+void interp_note_output(Interp *I, const char *path);
 
 /* Reset the graphics state to its defaults for the current canvas size. */
 void interp_reset_state(Interp *I);
