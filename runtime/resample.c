@@ -133,6 +133,11 @@ static int taps_build(RsCtx *ctx, Taps *t, int n, long m, long j0, long j1, ImgR
  * terms in the same order (increasing source row), so they give identical
  * results; the choice only bounds memory to a few rows either way. */
 
+/* Four floats, one pixel's channels, added and scaled lane by lane (the
+ * same operations in the same order as four scalar sums, so results do not
+ * depend on vectorization). */
+typedef float V4 __attribute__((vector_size(16)));
+
 typedef struct Job {
     const RsImage *src;
     RsImage *out;
@@ -141,6 +146,7 @@ typedef struct Job {
     float *rows;    /* ring of nrows rows of out->w * 4 floats */
     int nrows;
     float *line;    /* one row of out->w * 4 floats */
+    V4 *pix;        /* one source row as (premultiplied) float pixels */
 } Job;
 
 static float *job_row(const Job *jb, long i)
@@ -148,30 +154,47 @@ static float *job_row(const Job *jb, long i)
     return jb->rows + (size_t)(i % jb->nrows) * (size_t)jb->out->w * 4;
 }
 
-/* Filter source row y horizontally into o (out->w RGBA floats). */
-static void hpass(const Job *jb, int y, float *o)
+/* Source row y as float pixels, colour premultiplied by alpha/255 when the
+ * image has transparency (so transparent pixels add no colour). */
+static void load_row(const Job *jb, int y)
 {
-    const uint8_t *row = rs_px(jb->src, 0, y);
-    for (int j = 0; j < jb->out->w; j++, o += 4) {
-        const float *w = jb->h.w + (size_t)j * (size_t)jb->h.max;
-        const uint8_t *p = row + (size_t)jb->h.first[j] * 4;
-        float r = 0, g = 0, b = 0, a = 0;
-        for (int i = 0; i < jb->h.count[j]; i++, p += 4) {
-            float wa = jb->premul ? w[i] * (float)p[3] * (1.0f / 255) : w[i];
-            r += wa * p[0];
-            g += wa * p[1];
-            b += wa * p[2];
-            a += w[i] * p[3];
+    const uint8_t *p = rs_px(jb->src, 0, y);
+    V4 *d = jb->pix;
+    for (int x = 0; x < jb->src->w; x++, p += 4) {
+        V4 v = {(float)p[0], (float)p[1], (float)p[2], (float)p[3]};
+        if (jb->premul) {
+            float k = (float)p[3] * (1.0f / 255);
+            V4 m = {k, k, k, 1.0f};
+            v *= m;
         }
-        o[0] = r, o[1] = g, o[2] = b, o[3] = a;
+        d[x] = v;
     }
 }
 
-/* acc += w * src over a row. */
+/* Filter source row y horizontally into o (out->w RGBA floats). */
+static void hpass(const Job *jb, int y, float *o)
+{
+    load_row(jb, y);
+    for (int j = 0; j < jb->out->w; j++, o += 4) {
+        const float *w = jb->h.w + (size_t)j * (size_t)jb->h.max;
+        const V4 *p = jb->pix + jb->h.first[j];
+        V4 acc = {0, 0, 0, 0};
+        for (int i = 0; i < jb->h.count[j]; i++)
+            acc += w[i] * p[i];
+        memcpy(o, &acc, sizeof acc);
+    }
+}
+
+/* acc += w * src over a row of n floats (n a multiple of 4). */
 static void row_add(float *acc, const float *src, float w, int n)
 {
-    for (int i = 0; i < n; i++)
-        acc[i] += w * src[i];
+    for (int i = 0; i < n; i += 4) {
+        V4 a, s;
+        memcpy(&a, acc + i, sizeof a);
+        memcpy(&s, src + i, sizeof s);
+        a += w * s;
+        memcpy(acc + i, &a, sizeof a);
+    }
 }
 
 static uint8_t clamp8(float v)
@@ -276,6 +299,9 @@ static int job_run(RsCtx *ctx, Job *jb)
     if (!jb->rows)
         return RS_ERR;
     jb->line = jb->rows + (size_t)jb->nrows * (size_t)jb->out->w * 4;
+    jb->pix = rs_malloc(ctx, (size_t)jb->src->w * sizeof(V4));
+    if (!jb->pix)
+        return RS_ERR;
     return gather <= scatter ? run_gather(ctx, jb) : run_scatter(ctx, jb);
 }
 
@@ -318,6 +344,7 @@ static int resample_into(RsCtx *ctx, const RsImage *src, long dw, long dh, long 
     taps_free(ctx, &jb.h);
     taps_free(ctx, &jb.v);
     rs_free(ctx, jb.rows);
+    rs_free(ctx, jb.pix);
     return rc;
 }
 
