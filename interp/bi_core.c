@@ -1,4 +1,5 @@
 /* bi_core: printing, maths, strings, lists, colours and state push/pop. */
+#include "bi_img.h"
 #include "builtins.h"
 #include "eval.h"
 #include "xmath.h"
@@ -446,8 +447,12 @@ static Value bi_contains(Interp *I, BiArgs *a)
     return val_bool(false);
 }
 
+/* copy(list) copies a list; copy("layer") copies a layer's pixels into the
+ * current layer (Photoshop's copy and paste, bi_img.c). */
 static Value bi_copy(Interp *I, BiArgs *a)
 {
+    if (val_is(a->v[0], OBJ_STR))
+        return bi_img_copy(I, a);
     ObjList *l = AS_LIST(a->v[0]);
     Value out = val_list(I, l->len);
     if (l->len)
@@ -554,7 +559,8 @@ const Builtin bi_core_table[] = {
     {"sort", bi_sort, "list:list", "Sort numbers or strings in place and return the list."},
     {"sum", bi_sum, "list:list", "Sum of a list of numbers."},
     {"contains", bi_contains, "container:str|seq, value:any", "Whether value is in the list or string."},
-    {"copy", bi_copy, "list:list", "A shallow copy of a list."},
+    {"copy", bi_copy, "what:list|str",
+     "copy(list): a shallow copy of a list; copy(\"layer\"): paste that layer's pixels into the current layer."},
     {"rgb", bi_rgb, "r:num, g:num, b:num, a:num?", "A colour from 0..255 channels."},
     {"rgba", bi_rgb, "r:num, g:num, b:num, a:num", "A colour with alpha, all channels 0..255."},
     {"hsv", bi_hsv, "h:num, s:num, v:num, a:num?", "A colour from hue (degrees), saturation and value (0..1)."},

@@ -5,6 +5,7 @@
  * textbook rotate(a) turns clockwise there for positive a (as in
  * Processing). A uniform scale(k) applies to 2D drawing and 3D solids alike;
  * every other transform is 2D or 3D by its arguments. */
+#include "bi_img.h"
 #include "builtins.h"
 #include "eval.h"
 #include "m3.h"
@@ -334,8 +335,12 @@ static bool invert3(const double m[9], double out[9])
     return true;
 }
 
+/* invert(m): the inverse transform; invert() with no argument inverts the
+ * colours of the current layer (Photoshop's Image > Adjustments > Invert). */
 static Value bi_invert(Interp *I, BiArgs *a)
 {
+    if (!a->given[0])
+        return bi_img_invert(I, a);
     ObjXform *x = AS_XFORM(a->v[0]);
     if (x->dim == 2) {
         double m[9];
@@ -421,7 +426,8 @@ const Builtin bi_xform_table[] = {
      "3D shear: x' = x + xy*y + xz*z, y' = y + yx*x + yz*z, z' = z + zx*x + zy*y."},
     {"identity", bi_identity, "dim:int=2", "The identity transform (2D or 3D)."},
     {"matrix", bi_matrix, "...", "A transform from its rows: matrix([a, b, c], [d, e, f]) in 2D."},
-    {"invert", bi_invert, "m:xform", "The inverse transform (an error if it has none)."},
+    {"invert", bi_invert, "m:xform?",
+     "invert(m): the inverse transform (an error if it has none); invert(): invert the current layer's colours."},
     {"inverse", bi_invert, "m:xform", "Same as invert."},
     {"determinant", bi_determinant, "m:xform", "The determinant of the matrix."},
     {"apply", bi_apply, "m:xform, p:point|point3|list", "m * p: transform a point or a list of points."},

@@ -83,6 +83,9 @@ int bi_io_init(Interp *I);
 void bi_io_free(Interp *I);
 void bi_io_mark(Interp *I);
 
+/* show("depth") of the image domain's show() draws the depth buffer (bi_3d.c). */
+Value bi_3d_show_depth(Interp *I, BiArgs *a);
+
 /* save(path, ...) dispatches on the extension to these (bi_io.c, bi_anim.c):
  * a is save()'s arguments (see its signature in bi_canvas.c), full the path
  * already resolved against the output directory. They raise on error. */

@@ -1,6 +1,7 @@
 /* cli: the gfxlab command line, the REPL and the implicit output file. */
 #include "cli.h"
 
+#include "bi_anim.h"
 #include "builtins.h"
 #include "diag.h"
 #include "interp.h"
@@ -348,16 +349,44 @@ static void out_path(Interp *I, const char *file, char *buf, size_t cap)
         snprintf(buf, cap, "%s", file);
 }
 
-/* A script that drew but saved nothing leaves NAME.png. */
-static int implicit_save(Interp *I, const Options *o, const char *name)
+/* --frame N: frame N of the animation (with its onion skin) is NAME.png. */
+static int frame_save(Interp *I, const Options *o, const char *stem)
 {
-    if (!I->touched || I->saved)
-        return EXIT_OK;
-    char stem[256], file[300], full[4400];
-    stem_of(name, stem, sizeof stem);
+    char file[300], full[4400];
     snprintf(file, sizeof file, "%s.png", stem);
     out_path(I, file, full, sizeof full);
-    int rc = save_canvas(I, full);
+    if (bi_anim_save_frame(I, full) != RS_OK) {
+        diag_plain(stderr, "%s", I->rs.err);
+        return EXIT_USAGE;
+    }
+    interp_note_output(I, full);
+    if (!o->quiet)
+        fprintf(stderr, "gfxlab: wrote %s\n", full);
+    return EXIT_OK;
+}
+
+/* A script that drew but saved nothing leaves NAME.png; one that recorded
+ * timeline frames and saved nothing leaves NAME.gif. */
+static int implicit_save(Interp *I, const Options *o, const char *name)
+{
+    char stem[256], file[300], full[4400];
+    stem_of(name, stem, sizeof stem);
+    if (o->frame >= 0)
+        return frame_save(I, o, stem);
+    bool anim = bi_anim_unsaved_frames(I) > 0;
+    if ((!I->touched && !anim) || I->saved)
+        return EXIT_OK;
+    snprintf(file, sizeof file, anim ? "%s.gif" : "%s.png", stem);
+    out_path(I, file, full, sizeof full);
+    int rc = EXIT_OK;
+    if (anim && bi_anim_save_implicit(I, full) != RS_OK) {
+        diag_plain(stderr, "%s", I->rs.err);
+        rc = EXIT_IO;
+    } else if (anim) {
+        interp_note_output(I, full);
+    } else {
+        rc = save_canvas(I, full);
+    }
     if (rc == EXIT_OK && !o->quiet)
         fprintf(stderr, "gfxlab: wrote %s\n", full);
     return rc;
@@ -485,6 +514,17 @@ typedef struct Job {
     int rc;
 } Job;
 
+/* "frame k/n" on one line of the terminal while a long timeline renders. */
+static void anim_progress(void *ud, int done, int total)
+{
+    (void)ud;
+    if (done < 0)
+        fputc('\n', stderr);
+    else
+        fprintf(stderr, "\rframe %d/%d", done, total);
+    fflush(stderr);
+}
+
 static int setup(Interp *I, const Options *o)
 {
     if (o->out_dir) {
@@ -497,6 +537,9 @@ static int setup(Interp *I, const Options *o)
         I->out_dir = strdup(o->out_dir);
     }
     I->sandbox = o->sandbox;
+    bi_anim_set_frame(I, o->frame);
+    if (!o->quiet && isatty(2))
+        bi_anim_set_progress(I, anim_progress, NULL);
     apply_defines(I, o);
     return 0;
 }

@@ -109,8 +109,9 @@ int bgi_putimage(RsCtx *ctx, BgiState *st, ImgDoc *d, int x, int y, const BgiIma
             long long dx = ox + i;
             if (dx < c.cx0 || dx > c.cx1)
                 continue;
-            put_px(&c, (int)dx, (int)dy, rs_px(im->rgba, i, j), im->index[(size_t)j * im->w + i],
-                   (RsOp)op);
+            /* images made from RGBA (load, resize, ...) have no index plane */
+            uint8_t idx = im->index ? im->index[(size_t)j * im->w + i] : RS_NOINDEX;
+            put_px(&c, (int)dx, (int)dy, rs_px(im->rgba, i, j), idx, (RsOp)op);
         }
     }
     return rs_tick(ctx, (uint64_t)im->w * (uint64_t)im->h);
