@@ -3,6 +3,7 @@
 #include "builtins.h"
 #include "eval.h"
 #include "png_io.h"
+#include "png_opt.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -213,7 +214,9 @@ int bi_save_png(Interp *I, const char *path)
     RsImage *im = img_doc_composite(&I->rs, interp_doc(I));
     if (!im)
         interp_rs_fail(I, RS_ERR);
-    int rc = png_save(&I->rs, path, im, NULL);
+    /* the same writer and effort as a plain save("x.png") (bi_io.c) */
+    PngOptOpts po = {0};
+    int rc = png_opt_save(&I->rs, path, im, &po, NULL);
     rs_image_free(&I->rs, im);
     return rc;
 }

@@ -166,14 +166,15 @@ static const NativeKind record_kind = {"record", record_free, record_mark};
 Value val_record(Interp *I, int n, const char *const *names, const Value *vals)
 {
     Record *r = gfx_alloc(I, record_size(n));
-    r->n = 0;
+    r->n = n;
     r->names = names;
+    for (int i = 0; i < n; i++)
+        r->vals[i] = val_nil(); /* nothing to mark until it is wrapped */
     interp_hold(I, r, record_free); /* freed by the error boundary if wrapping fails */
     Value v = val_native(I, &record_kind, r, record_size(n));
     interp_release(I);
     for (int i = 0; i < n; i++)
         r->vals[i] = vals[i];
-    r->n = n;
     return v;
 }
 

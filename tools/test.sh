@@ -1,7 +1,11 @@
 #!/bin/sh
 # test.sh: install what is missing, build, and run the whole test suite
 # (unit tests, language tests, CLI tests, examples) with ctest.
+# Besides the build's packages the tests use headless Chromium (the web
+# page test), tidy (HTML5 validation) and ImageMagick (an independent GIF
+# reader), installed here when missing.
 set -eu
 . "$(dirname "$0")/setup.sh"
+need_pkgs chromium /usr/bin/chromium  tidy tidy  imagemagick identify
 cd "$GFX_BUILD"
 ctest --output-on-failure -j "$JOBS" "$@"
