@@ -42,31 +42,14 @@ typedef struct Bsp {
     size_t caps;
 } Bsp;
 
-/* Grow an array to hold need elements. */
-static int grow(RsCtx *ctx, void **p, size_t *cap, size_t need, size_t elem)
-{
-    if (need <= *cap)
-        return RS_OK;
-    size_t nc = *cap ? *cap : 64, bytes;
-    while (nc < need)
-        nc *= 2;
-    if (!rs_mul2(nc, elem, &bytes))
-        return rs_fail(ctx, "out of memory");
-    void *q = rs_realloc(ctx, *p, bytes);
-    if (!q)
-        return RS_ERR;
-    *p = q;
-    *cap = nc;
-    return RS_OK;
-}
 
 int m3_wlist_add(RsCtx *ctx, M3WList *l, const M3Vec3 *v, const uint8_t *e, int n,
                  uint8_t flags, const RsPaint *paint, const RsPaint *edgepaint)
 {
     size_t capp = (size_t)l->capp, cv = l->capv, ce = l->capv;
-    if (grow(ctx, (void **)&l->p, &capp, (size_t)l->np + 1, sizeof *l->p) != RS_OK ||
-        grow(ctx, (void **)&l->v, &cv, l->nv + (size_t)n, sizeof *l->v) != RS_OK ||
-        grow(ctx, (void **)&l->e, &ce, l->nv + (size_t)n, 1) != RS_OK)
+    if (rs_grow(ctx, (void **)&l->p, &capp, (size_t)l->np + 1, sizeof *l->p) != RS_OK ||
+        rs_grow(ctx, (void **)&l->v, &cv, l->nv + (size_t)n, sizeof *l->v) != RS_OK ||
+        rs_grow(ctx, (void **)&l->e, &ce, l->nv + (size_t)n, 1) != RS_OK)
         return RS_ERR;
     l->capp = (int)capp;
     l->capv = cv;
@@ -96,9 +79,9 @@ static int load_face(Bsp *b, int k)
 {
     const M3WPoly *p = &b->l->p[k];
     size_t c1 = b->capt, c2 = b->capt, c3 = b->capt;
-    if (grow(b->r->ctx, (void **)&b->tv, &c1, (size_t)p->n, sizeof *b->tv) != RS_OK ||
-        grow(b->r->ctx, (void **)&b->te, &c2, (size_t)p->n, 1) != RS_OK ||
-        grow(b->r->ctx, (void **)&b->td, &c3, (size_t)p->n, sizeof *b->td) != RS_OK)
+    if (rs_grow(b->r->ctx, (void **)&b->tv, &c1, (size_t)p->n, sizeof *b->tv) != RS_OK ||
+        rs_grow(b->r->ctx, (void **)&b->te, &c2, (size_t)p->n, 1) != RS_OK ||
+        rs_grow(b->r->ctx, (void **)&b->td, &c3, (size_t)p->n, sizeof *b->td) != RS_OK)
         return RS_ERR;
     b->capt = c1;
     memcpy(b->tv, b->l->v + p->first, (size_t)p->n * sizeof *b->tv);
@@ -109,16 +92,16 @@ static int load_face(Bsp *b, int k)
 /* Room in the face lists for every face so far. */
 static int ensure_next(Bsp *b)
 {
-    return grow(b->r->ctx, (void **)&b->next, &b->capnext, (size_t)b->l->np + 1, sizeof *b->next);
+    return rs_grow(b->r->ctx, (void **)&b->next, &b->capnext, (size_t)b->l->np + 1, sizeof *b->next);
 }
 
 /* Room for n vertices in the piece and clip scratch. */
 static int piece_room(Bsp *b, int n)
 {
     size_t need = 2 * (size_t)n + 1, c1 = b->capp, c2 = b->capp, c3 = b->capp;
-    if (grow(b->r->ctx, (void **)&b->pv, &c1, need, sizeof *b->pv) != RS_OK ||
-        grow(b->r->ctx, (void **)&b->pe, &c2, need, 1) != RS_OK ||
-        grow(b->r->ctx, (void **)&b->cl, &c3, need, sizeof *b->cl) != RS_OK)
+    if (rs_grow(b->r->ctx, (void **)&b->pv, &c1, need, sizeof *b->pv) != RS_OK ||
+        rs_grow(b->r->ctx, (void **)&b->pe, &c2, need, 1) != RS_OK ||
+        rs_grow(b->r->ctx, (void **)&b->cl, &c3, need, sizeof *b->cl) != RS_OK)
         return RS_ERR;
     b->capp = c1;
     return RS_OK;
@@ -128,7 +111,7 @@ static int piece_room(Bsp *b, int n)
 static int new_node(Bsp *b, int k)
 {
     if (ensure_next(b) != RS_OK ||
-        grow(b->r->ctx, (void **)&b->nodes, &b->capn, b->nn + 1, sizeof *b->nodes) != RS_OK)
+        rs_grow(b->r->ctx, (void **)&b->nodes, &b->capn, b->nn + 1, sizeof *b->nodes) != RS_OK)
         return -1;
     const M3WPoly *p = &b->l->p[k];
     const M3Vec3 *v = b->l->v + p->first;
@@ -182,7 +165,7 @@ static int add_piece(Bsp *b, const M3WPoly *src, int n, int sign)
 /* Push (face, node) on the work stack. */
 static int push2(Bsp *b, size_t *top, int face, int node)
 {
-    if (grow(b->r->ctx, (void **)&b->stack, &b->caps, *top + 2, sizeof *b->stack) != RS_OK)
+    if (rs_grow(b->r->ctx, (void **)&b->stack, &b->caps, *top + 2, sizeof *b->stack) != RS_OK)
         return RS_ERR;
     b->stack[(*top)++] = face;
     b->stack[(*top)++] = node;

@@ -27,23 +27,6 @@ typedef struct ObjParser {
     bool any_vn;               /* some corner names a normal */
 } ObjParser;
 
-/* Make room for need elements of size elem in *p (capacity *cap). */
-static int grow(RsCtx *ctx, void **p, size_t *cap, size_t need, size_t elem)
-{
-    if (need <= *cap)
-        return RS_OK;
-    size_t nc = *cap ? *cap : 64, bytes;
-    while (nc < need)
-        nc *= 2;
-    if (!rs_mul2(nc, elem, &bytes))
-        return rs_fail(ctx, "out of memory");
-    void *q = rs_realloc(ctx, *p, bytes);
-    if (!q)
-        return RS_ERR;
-    *p = q;
-    *cap = nc;
-    return RS_OK;
-}
 
 static int perr(ObjParser *P, const char *what, const char *arg)
 {
@@ -101,7 +84,7 @@ static int parse_vec(ObjParser *P, char **tok, int n, bool normal)
             return RS_ERR;
     }
     if (normal) {
-        if (grow(P->ctx, (void **)&P->vn, &P->capvn, P->nvn + 1, sizeof *P->vn) != RS_OK)
+        if (rs_grow(P->ctx, (void **)&P->vn, &P->capvn, P->nvn + 1, sizeof *P->vn) != RS_OK)
             return RS_ERR;
         P->vn[P->nvn++] = m3_vec3(c[0], c[1], c[2]);
         return RS_OK;
@@ -109,7 +92,7 @@ static int parse_vec(ObjParser *P, char **tok, int n, bool normal)
     if ((long)P->nv >= P->max_verts)
         return rs_fail(P->ctx, "malformed OBJ: line %d: more than %ld vertices", P->line,
                        P->max_verts);
-    if (grow(P->ctx, (void **)&P->v, &P->capv, P->nv + 1, sizeof *P->v) != RS_OK)
+    if (rs_grow(P->ctx, (void **)&P->v, &P->capv, P->nv + 1, sizeof *P->v) != RS_OK)
         return RS_ERR;
     P->v[P->nv++] = m3_vec3(c[0], c[1], c[2]);
     return RS_OK;
@@ -187,11 +170,11 @@ static int parse_face(ObjParser *P, char **tok, int n)
     if (P->out_faces + add > P->max_faces)
         return rs_fail(P->ctx, "malformed OBJ: line %d: more than %ld faces", P->line,
                        P->max_faces);
-    if (grow(P->ctx, (void **)&P->cv, &P->capc, P->nc + (size_t)corners, sizeof *P->cv) != RS_OK)
+    if (rs_grow(P->ctx, (void **)&P->cv, &P->capc, P->nc + (size_t)corners, sizeof *P->cv) != RS_OK)
         return RS_ERR;
-    if (grow(P->ctx, (void **)&P->cn, &P->capcn, P->nc + (size_t)corners, sizeof *P->cn) != RS_OK ||
-        grow(P->ctx, (void **)&P->fcount, &P->capf, P->nf + 1, sizeof *P->fcount) != RS_OK ||
-        grow(P->ctx, (void **)&P->fline, &P->capfl, P->nf + 1, sizeof *P->fline) != RS_OK)
+    if (rs_grow(P->ctx, (void **)&P->cn, &P->capcn, P->nc + (size_t)corners, sizeof *P->cn) != RS_OK ||
+        rs_grow(P->ctx, (void **)&P->fcount, &P->capf, P->nf + 1, sizeof *P->fcount) != RS_OK ||
+        rs_grow(P->ctx, (void **)&P->fline, &P->capfl, P->nf + 1, sizeof *P->fline) != RS_OK)
         return RS_ERR;
     for (int i = 0; i < corners; i++) {
         if (parse_corner(P, tok[1 + i], &P->cv[P->nc + i], &P->cn[P->nc + i]) != RS_OK)
@@ -344,7 +327,7 @@ M3Mesh *m3_obj_load(RsCtx *ctx, const char *path, const M3ObjOpts *opts)
     char *data = NULL;
     size_t len = 0, cap = 0;
     for (;;) {
-        if (grow(ctx, (void **)&data, &cap, len + 65536, 1) != RS_OK)
+        if (rs_grow(ctx, (void **)&data, &cap, len + 65536, 1) != RS_OK)
             break;
         size_t got = fread(data + len, 1, cap - len, f);
         len += got;

@@ -8,23 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Grow an array to hold need elements (capacity in *cap). */
-static int grow(RsCtx *ctx, void **p, size_t *cap, size_t need, size_t elem)
-{
-    if (need <= *cap)
-        return RS_OK;
-    size_t nc = *cap ? *cap : 256, bytes;
-    while (nc < need)
-        nc *= 2;
-    if (!rs_mul2(nc, elem, &bytes))
-        return rs_fail(ctx, "out of memory");
-    void *q = rs_realloc(ctx, *p, bytes);
-    if (!q)
-        return RS_ERR;
-    *p = q;
-    *cap = nc;
-    return RS_OK;
-}
 
 /* {====== Clipping ======} */
 
@@ -90,10 +73,10 @@ static int clip_room(M3R *r, int n)
         return RS_OK;
     for (int i = 0; i < 4; i++)
         c[i] = (size_t)r->ccap;
-    if (grow(r->ctx, (void **)&r->cva, &c[0], need, sizeof *r->cva) != RS_OK ||
-        grow(r->ctx, (void **)&r->cvb, &c[1], need, sizeof *r->cvb) != RS_OK ||
-        grow(r->ctx, (void **)&r->cea, &c[2], need, 1) != RS_OK ||
-        grow(r->ctx, (void **)&r->ceb, &c[3], need, 1) != RS_OK)
+    if (rs_grow(r->ctx, (void **)&r->cva, &c[0], need, sizeof *r->cva) != RS_OK ||
+        rs_grow(r->ctx, (void **)&r->cvb, &c[1], need, sizeof *r->cvb) != RS_OK ||
+        rs_grow(r->ctx, (void **)&r->cea, &c[2], need, 1) != RS_OK ||
+        rs_grow(r->ctx, (void **)&r->ceb, &c[3], need, 1) != RS_OK)
         return RS_ERR;
     r->ccap = (int)c[0];
     return RS_OK;
@@ -185,8 +168,8 @@ static bool is_convex(const M3SVert *v, int n)
 int m3_reserve(M3R *r, size_t m, size_t nv)
 {
     size_t capp = (size_t)r->capp;
-    if (grow(r->ctx, (void **)&r->polys, &capp, (size_t)r->np + m, sizeof *r->polys) != RS_OK ||
-        grow(r->ctx, (void **)&r->sv, &r->capsv, r->nsv + nv, sizeof *r->sv) != RS_OK)
+    if (rs_grow(r->ctx, (void **)&r->polys, &capp, (size_t)r->np + m, sizeof *r->polys) != RS_OK ||
+        rs_grow(r->ctx, (void **)&r->sv, &r->capsv, r->nsv + nv, sizeof *r->sv) != RS_OK)
         return RS_ERR;
     r->capp = (int)capp;
     return RS_OK;
@@ -214,7 +197,7 @@ static int commit(M3R *r, int n, uint8_t flags, const RsPaint *paint, const RsPa
 {
     if (n > r->maxn) {
         size_t cap = (size_t)r->maxn;
-        if (grow(r->ctx, (void **)&r->xs, &cap, (size_t)n, sizeof *r->xs) != RS_OK)
+        if (rs_grow(r->ctx, (void **)&r->xs, &cap, (size_t)n, sizeof *r->xs) != RS_OK)
             return RS_ERR;
         r->maxn = (int)cap;
     }
@@ -334,10 +317,10 @@ static int vertex_room(M3R *r, Front *f, int n)
     if ((size_t)n <= f->capv)
         return RS_OK;
     size_t c[4] = {f->capv, f->capv, f->capv, f->capv};
-    if (grow(r->ctx, (void **)&f->clip, &c[0], (size_t)n, sizeof *f->clip) != RS_OK ||
-        grow(r->ctx, (void **)&f->world, &c[1], (size_t)n, sizeof *f->world) != RS_OK ||
-        grow(r->ctx, (void **)&f->scr, &c[2], (size_t)n, sizeof *f->scr) != RS_OK ||
-        grow(r->ctx, (void **)&f->code, &c[3], (size_t)n, 1) != RS_OK)
+    if (rs_grow(r->ctx, (void **)&f->clip, &c[0], (size_t)n, sizeof *f->clip) != RS_OK ||
+        rs_grow(r->ctx, (void **)&f->world, &c[1], (size_t)n, sizeof *f->world) != RS_OK ||
+        rs_grow(r->ctx, (void **)&f->scr, &c[2], (size_t)n, sizeof *f->scr) != RS_OK ||
+        rs_grow(r->ctx, (void **)&f->code, &c[3], (size_t)n, 1) != RS_OK)
         return RS_ERR;
     f->capv = c[0];
     return RS_OK;
@@ -374,9 +357,9 @@ static int face_room(M3R *r, Front *f, int n)
     if ((size_t)n <= f->capf)
         return RS_OK;
     size_t c1 = f->capf, c2 = f->capf, c3 = f->capf;
-    if (grow(r->ctx, (void **)&f->fclip, &c1, (size_t)n, sizeof *f->fclip) != RS_OK ||
-        grow(r->ctx, (void **)&f->fworld, &c2, (size_t)n, sizeof *f->fworld) != RS_OK ||
-        grow(r->ctx, (void **)&f->fedge, &c3, (size_t)n, 1) != RS_OK)
+    if (rs_grow(r->ctx, (void **)&f->fclip, &c1, (size_t)n, sizeof *f->fclip) != RS_OK ||
+        rs_grow(r->ctx, (void **)&f->fworld, &c2, (size_t)n, sizeof *f->fworld) != RS_OK ||
+        rs_grow(r->ctx, (void **)&f->fedge, &c3, (size_t)n, 1) != RS_OK)
         return RS_ERR;
     memset(f->fedge, 1, c3);
     f->capf = c1;

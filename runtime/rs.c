@@ -86,6 +86,26 @@ void rs_free(RsCtx *ctx, void *p)
     ctx->alloc(ctx->alloc_ud, b, b->size + sizeof(RsBlock), 0);
 }
 
+int rs_grow(RsCtx *ctx, void **p, size_t *cap, size_t need, size_t elem)
+{
+    if (need <= *cap)
+        return RS_OK;
+    size_t nc = *cap ? *cap : 64, bytes;
+    while (nc < need) {
+        if (nc > SIZE_MAX / 2)
+            return rs_fail(ctx, "out of memory");
+        nc *= 2;
+    }
+    if (!rs_mul2(nc, elem, &bytes))
+        return rs_fail(ctx, "out of memory");
+    void *q = rs_realloc(ctx, *p, bytes);
+    if (!q)
+        return RS_ERR;
+    *p = q;
+    *cap = nc;
+    return RS_OK;
+}
+
 char *rs_strdup(RsCtx *ctx, const char *s)
 {
     size_t n = strlen(s) + 1;

@@ -52,6 +52,11 @@ void *rs_realloc(RsCtx *ctx, void *p, size_t n);
 void rs_free(RsCtx *ctx, void *p);                       /* p may be NULL */
 char *rs_strdup(RsCtx *ctx, const char *s);
 
+/* Make room for need elements of size elem in the growable array *p of
+ * capacity *cap (both updated; the capacity at least doubles). RS_OK, or
+ * RS_ERR when out of memory (the array is then unchanged). */
+int rs_grow(RsCtx *ctx, void **p, size_t *cap, size_t need, size_t elem);
+
 /* Overflow-checked size arithmetic: store a*b (or a*b*c) in *out and return
  * 1, or return 0 if it does not fit in size_t. */
 int rs_mul2(size_t a, size_t b, size_t *out);

@@ -9,6 +9,7 @@
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static int check_failures;
@@ -76,6 +77,29 @@ static inline uint64_t check_fnv(const void *data, size_t n, uint64_t h)
         h *= 1099511628211ULL;
     }
     return h;
+}
+
+/* An allocator hook (the shape of RsAllocFn) that fails every request once
+ * alloc_budget allocations have been granted: set alloc_budget = n and
+ * ctx.alloc = failing_alloc to make allocation n + 1 fail. */
+static inline int *check_alloc_budget(void)
+{
+    static int budget;
+    return &budget;
+}
+#define alloc_budget (*check_alloc_budget())
+
+static inline void *failing_alloc(void *ud, void *p, size_t os, size_t ns)
+{
+    (void)ud;
+    (void)os;
+    if (ns == 0) {
+        free(p);
+        return NULL;
+    }
+    if (alloc_budget-- <= 0)
+        return NULL;
+    return realloc(p, ns);
 }
 
 #endif

@@ -674,20 +674,6 @@ static RsImage *load_photo(RsCtx *ctx)
     return im;
 }
 
-/* An allocator that fails after a budget of calls: out-of-memory paths. */
-static int alloc_budget;
-static void *failing_alloc(void *ud, void *p, size_t os, size_t ns)
-{
-    (void)ud;
-    (void)os;
-    if (ns == 0) {
-        free(p);
-        return NULL;
-    }
-    if (alloc_budget-- <= 0)
-        return NULL;
-    return realloc(p, ns);
-}
 
 static void test_oom(void)
 {

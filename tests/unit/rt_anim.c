@@ -307,20 +307,6 @@ static void test_path_errors(RsCtx *ctx)
     an_path_free(ctx, NULL);
 }
 
-/* An allocator that fails after a budget of calls. */
-static int alloc_budget;
-static void *failing_alloc(void *ud, void *p, size_t os, size_t ns)
-{
-    (void)ud;
-    (void)os;
-    if (ns == 0) {
-        free(p);
-        return NULL;
-    }
-    if (alloc_budget-- <= 0)
-        return NULL;
-    return realloc(p, ns);
-}
 
 static int stop_at_once(void *ud, uint64_t work)
 {

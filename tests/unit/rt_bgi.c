@@ -694,20 +694,6 @@ static void test_transforms(void)
     t_close(&t);
 }
 
-/* An allocator that fails after a budget of calls. */
-static int alloc_budget;
-static void *failing_alloc(void *ud, void *p, size_t os, size_t ns)
-{
-    (void)ud;
-    (void)os;
-    if (ns == 0) {
-        free(p);
-        return NULL;
-    }
-    if (alloc_budget-- <= 0)
-        return NULL;
-    return realloc(p, ns);
-}
 
 static int stop_tick(void *ud, uint64_t work)
 {

@@ -505,19 +505,6 @@ static void test_channel_values(RsCtx *ctx)
     rs_image_free(ctx, im);
 }
 
-static int alloc_budget;
-static void *failing_alloc(void *ud, void *p, size_t os, size_t ns)
-{
-    (void)ud;
-    (void)os;
-    if (ns == 0) {
-        free(p);
-        return NULL;
-    }
-    if (alloc_budget-- <= 0)
-        return NULL;
-    return realloc(p, ns);
-}
 
 /* Out of memory at every allocation of split and Floyd-Steinberg. */
 static void test_oom(void)

@@ -684,19 +684,6 @@ static void test_modes(RsCtx *ctx)
     img_doc_free(ctx, d);
 }
 
-static int alloc_budget;
-static void *failing_alloc(void *ud, void *p, size_t os, size_t ns)
-{
-    (void)ud;
-    (void)os;
-    if (ns == 0) {
-        free(p);
-        return NULL;
-    }
-    if (alloc_budget-- <= 0)
-        return NULL;
-    return realloc(p, ns);
-}
 
 /* Every allocation of composite, merge down, flatten and duplicate fails in
  * turn on the styled scene: each fails cleanly with "out of memory" and

@@ -502,19 +502,6 @@ static void test_photos(RsCtx *ctx)
 
 /* {====== Out of memory ======} */
 
-static int budget;
-static void *failing_alloc(void *ud, void *p, size_t os, size_t ns)
-{
-    (void)ud;
-    (void)os;
-    if (ns == 0) {
-        free(p);
-        return NULL;
-    }
-    if (budget-- <= 0)
-        return NULL;
-    return realloc(p, ns);
-}
 
 static void test_oom(void)
 {
@@ -528,7 +515,7 @@ static void test_oom(void)
         RsCtx c;
         rs_ctx_init(&c);
         c.alloc = failing_alloc;
-        budget = n;
+        alloc_budget = n;
         RsImage *im = img_load_mem(&c, b.p, b.n, "m.png", NULL);
         if (im)
             ok = 1;

@@ -330,20 +330,6 @@ static void test_truncated(RsCtx *ctx)
     free(b.p);
 }
 
-/* Out of memory at every allocation: a clean error each time. */
-static int budget;
-static void *failing_alloc(void *ud, void *p, size_t os, size_t ns)
-{
-    (void)ud;
-    (void)os;
-    if (ns == 0) {
-        free(p);
-        return NULL;
-    }
-    if (budget-- <= 0)
-        return NULL;
-    return realloc(p, ns);
-}
 
 static void test_oom(void)
 {
@@ -353,7 +339,7 @@ static void test_oom(void)
         RsCtx c;
         rs_ctx_init(&c);
         c.alloc = failing_alloc;
-        budget = n;
+        alloc_budget = n;
         ImgAnim *a = img_load_anim_mem(&c, b.p, b.n, "m.gif", NULL);
         if (a)
             ok = 1;

@@ -225,20 +225,6 @@ static void test_bad(RsCtx *ctx)
     free(px);
 }
 
-/* Out of memory at each allocation through the context: a clean error. */
-static int budget;
-static void *failing_alloc(void *ud, void *p, size_t os, size_t ns)
-{
-    (void)ud;
-    (void)os;
-    if (ns == 0) {
-        free(p);
-        return NULL;
-    }
-    if (budget-- <= 0)
-        return NULL;
-    return realloc(p, ns);
-}
 
 static void test_oom(void)
 {
@@ -251,7 +237,7 @@ static void test_oom(void)
         RsCtx c;
         rs_ctx_init(&c);
         c.alloc = failing_alloc;
-        budget = k;
+        alloc_budget = k;
         RsImage *im = img_load_mem(&c, f, n, "m.jpg", NULL);
         if (im)
             ok = 1;

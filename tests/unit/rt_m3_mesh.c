@@ -344,20 +344,6 @@ static void test_house(RsCtx *ctx)
     m3_mesh_free(ctx, m);
 }
 
-/* An allocator that fails after a budget of calls. */
-static int alloc_budget;
-static void *failing_alloc(void *ud, void *p, size_t os, size_t ns)
-{
-    (void)ud;
-    (void)os;
-    if (ns == 0) {
-        free(p);
-        return NULL;
-    }
-    if (alloc_budget-- <= 0)
-        return NULL;
-    return realloc(p, ns);
-}
 
 static void test_oom(void)
 {

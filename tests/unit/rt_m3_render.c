@@ -692,19 +692,6 @@ static void test_big_mesh(void)
 
 /* {====== Failure paths: memory, stop ======} */
 
-static int alloc_budget;
-static void *failing_alloc(void *ud, void *p, size_t os, size_t ns)
-{
-    (void)ud;
-    (void)os;
-    if (ns == 0) {
-        free(p);
-        return NULL;
-    }
-    if (alloc_budget-- <= 0)
-        return NULL;
-    return realloc(p, ns);
-}
 
 static void test_oom(void)
 {

@@ -503,19 +503,6 @@ static void test_bad_paths(RsCtx *ctx)
     rs_image_free(ctx, im);
 }
 
-static int budget;
-static void *failing_alloc(void *ud, void *p, size_t os, size_t ns)
-{
-    (void)ud;
-    (void)os;
-    if (ns == 0) {
-        free(p);
-        return NULL;
-    }
-    if (budget-- <= 0)
-        return NULL;
-    return realloc(p, ns);
-}
 
 static void test_oom(RsCtx *ctx)
 {
@@ -525,7 +512,7 @@ static void test_oom(RsCtx *ctx)
         RsCtx c;
         rs_ctx_init(&c);
         c.alloc = failing_alloc;
-        budget = n;
+        alloc_budget = n;
         PngOptOpts o = {1};
         uint8_t *d = NULL;
         size_t len;

@@ -464,19 +464,6 @@ static void test_photo(RsCtx *ctx)
 
 /* {====== Out of memory and stop ======} */
 
-static int budget;
-static void *failing_alloc(void *ud, void *p, size_t os, size_t ns)
-{
-    (void)ud;
-    (void)os;
-    if (ns == 0) {
-        free(p);
-        return NULL;
-    }
-    if (budget-- <= 0)
-        return NULL;
-    return realloc(p, ns);
-}
 
 static void test_oom(RsCtx *ctx)
 {
@@ -487,7 +474,7 @@ static void test_oom(RsCtx *ctx)
             RsCtx c;
             rs_ctx_init(&c);
             c.alloc = failing_alloc;
-            budget = n;
+            alloc_budget = n;
             RsImage *o = img_resize(&c, im, 5, 37, (ImgResample)f);
             if (o)
                 ok = 1;

@@ -410,19 +410,6 @@ static void test_apply_masked(RsCtx *ctx)
     rs_image_free(ctx, before);
 }
 
-static int alloc_budget;
-static void *failing_alloc(void *ud, void *p, size_t os, size_t ns)
-{
-    (void)ud;
-    (void)os;
-    if (ns == 0) {
-        free(p);
-        return NULL;
-    }
-    if (alloc_budget-- <= 0)
-        return NULL;
-    return realloc(p, ns);
-}
 
 /* Every allocation of every operation failing in turn: no leak, no crash,
  * "out of memory" as the reason. */

@@ -399,20 +399,6 @@ static void test_bad_styles(RsCtx *ctx, TxtFace *sans)
     rs_image_free(ctx, im);
 }
 
-/* An allocator that fails after a budget of calls. */
-static int alloc_budget;
-static void *failing_alloc(void *ud, void *p, size_t os, size_t ns)
-{
-    (void)ud;
-    (void)os;
-    if (ns == 0) {
-        free(p);
-        return NULL;
-    }
-    if (alloc_budget-- <= 0)
-        return NULL;
-    return realloc(p, ns);
-}
 
 /* Everything a text call needs, from nothing, under an allocation budget. */
 static int oom_round(int budget, int *failures_named)
