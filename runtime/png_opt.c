@@ -209,8 +209,11 @@ static int pal_depth(int n)
     return n <= 2 ? 1 : n <= 4 ? 2 : n <= 16 ? 4 : 8;
 }
 
-/* Palette orderings to try. Entries with alpha < 255 always come first. */
-enum { ORD_FREQ, ORD_FIRST, ORD_LUMA, ORD_GIVEN };
+/* Palette orderings to try. Entries with alpha < 255 always come first.
+ * ORD_CHAIN is a greedy nearest-neighbour path through the colours (from
+ * the darkest), so similar colours get neighbouring indices — anti-aliased
+ * edges then filter to small differences. */
+enum { ORD_FREQ, ORD_FIRST, ORD_LUMA, ORD_GIVEN, ORD_CHAIN };
 
 /* Sort key of stats entry i under an ordering (smaller first). */
 static uint64_t ord_key(const Stats *s, int i, int ord, const int *rank)
@@ -230,9 +233,58 @@ static uint64_t ord_key(const Stats *s, int i, int ord, const int *rank)
     return opaque << 50 | k | (uint64_t)i;
 }
 
+static int color_dist(uint32_t a, uint32_t b)
+{
+    int d = 0;
+    for (int k = 0; k < 32; k += 8) {
+        int x = (int)(a >> k & 255) - (int)(b >> k & 255);
+        d += x * x;
+    }
+    return d;
+}
+
+static void ord_perm(const Stats *s, int ord, const int *rank, int *perm);
+
+/* The nearest-neighbour chain: transparent entries first (by luma), then
+ * from the darkest opaque colour always the closest unused one. */
+static void chain_perm(const Stats *s, int *perm)
+{
+    bool used[256] = {false};
+    int n = 0;
+    ord_perm(s, ORD_FREQ, NULL, perm); /* gives the starting order */
+    int start = 0;
+    while (start < s->ncolors && (s->color[perm[start]] >> 24) != 255)
+        used[perm[start++]] = true;
+    n = start;
+    if (n == s->ncolors)
+        return;
+    int cur = perm[start];
+    int out[256];
+    for (int i = 0; i < n; i++)
+        out[i] = perm[i];
+    while (n < s->ncolors) {
+        out[n++] = cur;
+        used[cur] = true;
+        int best = -1, bd = 0;
+        for (int i = 0; i < s->ncolors; i++)
+            if (!used[i] && (best < 0 || color_dist(s->color[cur], s->color[i]) < bd)) {
+                best = i;
+                bd = color_dist(s->color[cur], s->color[i]);
+            }
+        if (best < 0)
+            break;
+        cur = best;
+    }
+    memcpy(perm, out, sizeof(int) * (size_t)s->ncolors);
+}
+
 /* perm[j] = stats index of the entry that gets palette index j. */
 static void ord_perm(const Stats *s, int ord, const int *rank, int *perm)
 {
+    if (ord == ORD_CHAIN) {
+        chain_perm(s, perm);
+        return;
+    }
     uint64_t key[256];
     for (int i = 0; i < s->ncolors; i++) {
         key[i] = ord_key(s, i, ord, rank);
@@ -766,13 +818,14 @@ static int plan_raws(RsCtx *ctx, Raw *raws, const RsImage *im, Stats *st, int ef
     int n = 0;
     if (!want_pal)
         return raw_direct(ctx, &raws[0], im, st) == RS_OK ? 1 : -1;
-    int ords[4], no = 0;
+    int ords[5], no = 0;
     ords[no++] = rank ? ORD_GIVEN : ORD_FREQ;
     if (effort >= 2) {
         if (rank)
             ords[no++] = ORD_FREQ;
         ords[no++] = ORD_FIRST;
         ords[no++] = ORD_LUMA;
+        ords[no++] = ORD_CHAIN;
     }
     for (int i = 0; i < no; i++) {
         if (raw_palette(ctx, &raws[n], im, st, ords[i], rank) != RS_OK)
@@ -791,7 +844,7 @@ static int encode_image(RsCtx *ctx, const RsImage *im, int effort, const int *ra
                         Stats *st, uint8_t **out, size_t *n, PngOptInfo *info)
 {
     Search s;
-    Raw raws[5];
+    Raw raws[6];
     memset(&s, 0, sizeof s);
     memset(raws, 0, sizeof raws);
     s.ctx = ctx;

@@ -7,7 +7,7 @@
 # needs at -O2 (the project's default build), and runs it.
 set -eu
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
-DATA=${GFX_DATA:-$ROOT/../shared/data}
+DATA=${GFX_DATA:-$ROOT/examples/data}
 OUT=${OUT:-$ROOT/build-bench/filters}
 command -v convert-im6.q16 >/dev/null 2>&1 || apt-get install -y imagemagick >/dev/null
 command -v vips >/dev/null 2>&1 || apt-get install -y libvips-tools >/dev/null

@@ -6,7 +6,7 @@ set -e
 HERE=$(cd "$(dirname "$0")" && pwd)
 R=$HERE/../../runtime
 OUT=${1:-/tmp/gfx-bench-gif}
-DATA=${GFX_DATA:-$HERE/../../../shared/data}
+DATA=${GFX_DATA:-$HERE/../../examples/data}
 mkdir -p "$OUT"
 gcc -std=c17 -O2 -ffp-contract=off -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -I"$R" \
     "$HERE/bench_gif.c" "$R/gif_enc.c" "$R/gif_lzw.c" "$R/quantize.c" "$R/indexed.c" \

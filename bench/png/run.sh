@@ -5,7 +5,7 @@
 # the lab drawings and runs both tools on them and on the shared photos.
 set -eu
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
-DATA=${GFX_DATA:-$ROOT/../shared/data}
+DATA=${GFX_DATA:-$ROOT/examples/data}
 OUT=${OUT:-$ROOT/build-bench/png}
 command -v optipng >/dev/null 2>&1 || apt-get install -y optipng >/dev/null
 cmake -S "$ROOT" -B "$ROOT/build-bench" -DCMAKE_BUILD_TYPE=Release >/dev/null

@@ -9,7 +9,7 @@
 # Usage: sh bench/png/web.sh        (BUILD= and OUT= override the directories)
 set -eu
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
-DATA=${GFX_DATA:-$ROOT/../shared/data}
+DATA=${GFX_DATA:-$ROOT/examples/data}
 BUILD=${BUILD:-$ROOT/build-bench}
 OUT=${OUT:-$BUILD/png}
 for tool in optipng pngquant; do

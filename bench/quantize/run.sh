@@ -6,7 +6,7 @@ set -e
 HERE=$(cd "$(dirname "$0")" && pwd)
 R=$HERE/../../runtime
 OUT=${1:-/tmp/gfx-bench-quantize}
-DATA=${GFX_DATA:-$HERE/../../../shared/data}
+DATA=${GFX_DATA:-$HERE/../../examples/data}
 mkdir -p "$OUT"
 gcc -std=c17 -O2 -ffp-contract=off -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -I"$R" \
     "$HERE/bench_quantize.c" "$R/quantize.c" "$R/indexed.c" "$R/image.c" "$R/rs.c" \
