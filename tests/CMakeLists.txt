@@ -10,11 +10,11 @@ foreach(src ${GFX_RT_TESTS})
   target_link_libraries(${name} PRIVATE gfx_runtime)
   # each test runs in its own directory, so files it writes (and looks for)
   # never meet another test's running in parallel
-  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work/${name})
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/unit-cwd/${name})
   add_test(NAME unit/${name} COMMAND ${name})
   set_tests_properties(unit/${name} PROPERTIES
     ENVIRONMENT "GFX_DATA=${CMAKE_SOURCE_DIR}/examples/data;GFX_TESTS=${CMAKE_CURRENT_SOURCE_DIR}"
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work/${name})
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/unit-cwd/${name})
 endforeach()
 
 file(GLOB GFX_IN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/in_*.c)
@@ -24,9 +24,9 @@ foreach(src ${GFX_IN_TESTS})
   target_compile_options(${name} PRIVATE ${GFX_WARN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
   target_link_libraries(${name} PRIVATE gfx_interp)
-  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work/${name})
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/unit-cwd/${name})
   add_test(NAME unit/${name} COMMAND ${name})
-  set_tests_properties(unit/${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work/${name})
+  set_tests_properties(unit/${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/unit-cwd/${name})
 endforeach()
 
 # Language tests: every tests/lang/**/*.gfx is one ctest test.

@@ -659,7 +659,7 @@ static RsImage *load_photo(RsCtx *ctx)
 {
     const char *dir = getenv("GFX_DATA");
     char path[1024];
-    snprintf(path, sizeof path, "%s/astronaut.png", dir ? dir : "../../shared/data");
+    snprintf(path, sizeof path, "%s/astronaut.png", dir ? dir : "../../../../examples/data");
     png_image pi;
     memset(&pi, 0, sizeof pi);
     pi.version = PNG_IMAGE_VERSION;

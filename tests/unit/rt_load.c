@@ -468,7 +468,7 @@ static void test_photos(RsCtx *ctx)
 {
     const char *dir = getenv("GFX_DATA");
     if (!dir)
-        dir = "/work/shared/data";
+        dir = "../../../../examples/data";
     static const char *names[2] = {"astronaut.png", "coffee.png"};
     static const int ws[2] = {512, 600}, hs[2] = {512, 400};
     for (int i = 0; i < 2; i++) {

@@ -82,7 +82,7 @@ static void set(RsImage *im, int x, int y, int r, int g, int b, int a)
 static const char *data_dir(void)
 {
     const char *d = getenv("GFX_DATA");
-    return d ? d : "/work/shared/data";
+    return d ? d : "../../../../examples/data";
 }
 
 /* {====== Photos and drawings ======} */

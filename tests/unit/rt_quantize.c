@@ -286,7 +286,7 @@ static RsImage *load_data(RsCtx *ctx, const char *name)
 {
     const char *dir = getenv("GFX_DATA");
     char path[1024];
-    snprintf(path, sizeof path, "%s/%s", dir ? dir : "../../../shared/data", name);
+    snprintf(path, sizeof path, "%s/%s", dir ? dir : "../../../../examples/data", name);
     png_image pi;
     memset(&pi, 0, sizeof pi);
     pi.version = PNG_IMAGE_VERSION;

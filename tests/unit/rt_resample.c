@@ -392,7 +392,7 @@ static void test_draw_partial(RsCtx *ctx)
 {
     const char *dir = getenv("GFX_DATA");
     char path[512];
-    snprintf(path, sizeof path, "%s/coffee.png", dir ? dir : "/work/shared/data");
+    snprintf(path, sizeof path, "%s/coffee.png", dir ? dir : "../../../../examples/data");
     RsImage *photo = img_load_file(ctx, path, NULL);
     CHECK(photo != NULL);
     if (!photo)
@@ -433,7 +433,7 @@ static void test_photo(RsCtx *ctx)
 {
     const char *dir = getenv("GFX_DATA");
     char path[512];
-    snprintf(path, sizeof path, "%s/astronaut.png", dir ? dir : "/work/shared/data");
+    snprintf(path, sizeof path, "%s/astronaut.png", dir ? dir : "../../../../examples/data");
     RsImage *photo = img_load_file(ctx, path, NULL);
     CHECK(photo != NULL);
     if (!photo)
