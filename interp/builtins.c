@@ -59,6 +59,7 @@ typedef struct BiRegistry {
     int nspecs;
     const BiSpec **fn_hash;    /* open addressing by name */
     const BiConst **c_hash;
+    const BiSpec **p_hash;     /* open addressing by the Builtin's address (calls) */
     int hash_size;             /* power of two */
     char *sigbuf;              /* copies of signatures, cut into names */
     BiConst *bgi;              /* every BGI constant by name (from runtime/bgi.c) */
@@ -99,6 +100,20 @@ static const void *hash_get(const void *const *table, int size, const char *name
         i = (i + 1) & (uint32_t)(size - 1);
     }
     return NULL;
+}
+
+static uint32_t ptr_hash(const void *p)
+{
+    uint64_t x = (uint64_t)(uintptr_t)p;
+    return (uint32_t)((x >> 4) * 0x9E3779B97F4A7C15ull >> 32);
+}
+
+static void ptr_put(BiRegistry *r, const BiSpec *sp)
+{
+    uint32_t i = ptr_hash(sp->bi) & (uint32_t)(r->hash_size - 1);
+    while (r->p_hash[i])
+        i = (i + 1) & (uint32_t)(r->hash_size - 1);
+    r->p_hash[i] = sp;
 }
 
 /* {====== Signatures ======} */
@@ -286,8 +301,9 @@ void bi_registry_init(Interp *I)
     r->specs = calloc(nfn, sizeof(BiSpec));
     r->fn_hash = calloc((size_t)r->hash_size, sizeof(void *));
     r->c_hash = calloc((size_t)r->hash_size, sizeof(void *));
+    r->p_hash = calloc((size_t)r->hash_size, sizeof(void *));
     r->sigbuf = malloc(siglen + 1);
-    if (!r->specs || !r->fn_hash || !r->c_hash || !r->sigbuf) {
+    if (!r->specs || !r->fn_hash || !r->c_hash || !r->p_hash || !r->sigbuf) {
         I->reg = r;
         bi_registry_free(I);
         return;
@@ -303,6 +319,7 @@ void bi_registry_init(Interp *I)
             BiSpec *sp = &r->specs[r->nspecs++];
             parse_spec(I, sp, b, &buf);
             hash_put((void **)r->fn_hash, r->hash_size, b->name, sp, spec_key);
+            ptr_put(r, sp);
         }
 }
 
@@ -316,10 +333,21 @@ void bi_registry_free(Interp *I)
     free(r->specs);
     free(r->fn_hash);
     free(r->c_hash);
+    free(r->p_hash);
     free(r->sigbuf);
     free(r->bgi);
     free(r);
     I->reg = NULL;
+}
+
+/* The spec of a builtin by its table row (every call goes through here). */
+static const BiSpec *spec_by_ptr(Interp *I, const Builtin *bi)
+{
+    BiRegistry *r = I->reg;
+    uint32_t i = ptr_hash(bi) & (uint32_t)(r->hash_size - 1);
+    while (r->p_hash[i]->bi != bi)
+        i = (i + 1) & (uint32_t)(r->hash_size - 1);
+    return r->p_hash[i];
 }
 
 static const BiSpec *spec_of(Interp *I, const char *name)
@@ -387,7 +415,7 @@ void bi_arg_error(Interp *I, BiArgs *a, int i, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
-    const BiSpec *sp = spec_of(I, I->cur_bi->name);
+    const BiSpec *sp = spec_by_ptr(I, I->cur_bi);
     arg_label(label, sizeof label, a, i, sp);
     interp_raise(I, 70, a->node[i] ? a->node[i] : a->call, "bad argument %s to '%s' (%s)", label,
                  I->cur_bi->name, msg);
@@ -587,11 +615,11 @@ static void fill_and_check(Interp *I, const BiSpec *sp, BiArgs *a)
 Value bi_call(Interp *I, const Builtin *bi, const Ast *call, Value *args, const Ast **nodes,
               int nargs, const Ast *block)
 {
-    const BiSpec *sp = spec_of(I, bi->name);
+    const BiSpec *sp = spec_by_ptr(I, bi);
     BiArgs a;
     a.n = sp->n;
-    memset(a.given, 0, sizeof a.given);
-    memset(a.node, 0, sizeof a.node);
+    memset(a.given, 0, sizeof a.given); /* cheap, and safe for any index */
+    memset(a.node, 0, sizeof a.node[0] * (size_t)sp->n);
     a.rest = NULL;
     a.rest_node = NULL;
     a.nrest = 0;
