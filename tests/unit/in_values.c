@@ -3,6 +3,7 @@
  * and a PNG round trip of a drawn canvas read back with libpng. */
 #include "builtins.h"
 #include "check.h"
+#include "testpng.h"
 #include "interp.h"
 
 #include <png.h>
@@ -102,23 +103,6 @@ static void test_oom(void)
     CHECK(failures == ok_at - 1);
 }
 
-static uint8_t *read_png(const char *path, int *w, int *h)
-{
-    png_image im;
-    memset(&im, 0, sizeof im);
-    im.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_file(&im, path))
-        return NULL;
-    im.format = PNG_FORMAT_RGBA;
-    uint8_t *buf = malloc(PNG_IMAGE_SIZE(im));
-    if (!png_image_finish_read(&im, NULL, buf, 0, NULL)) {
-        free(buf);
-        return NULL;
-    }
-    *w = (int)im.width;
-    *h = (int)im.height;
-    return buf;
-}
 
 static void test_png_roundtrip(void)
 {
@@ -128,7 +112,7 @@ static void test_png_roundtrip(void)
                       "save(\"in_values.png\")\n";
     CHECK_INT(interp_run(I, "png.gfx", src, strlen(src), false), 0);
     int w = 0, h = 0;
-    uint8_t *px = read_png("in_values.png", &w, &h);
+    uint8_t *px = test_read_png("in_values.png", &w, &h, NULL);
     CHECK(px != NULL);
     if (px) {
         CHECK_INT(w, 5);

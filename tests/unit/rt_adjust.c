@@ -3,6 +3,7 @@
  * auto levels, equalization, selections, bad parameters and out of memory. */
 #include "adjust.h"
 #include "check.h"
+#include "testpng.h"
 #include "png_io.h"
 
 #include <png.h>
@@ -621,11 +622,10 @@ static void test_selection(RsCtx *ctx)
 
 /* A photo round: every adjustment runs twice with identical bytes, and the
  * histogram plot of the photo is written for a look. */
-static RsImage *load_photo(RsCtx *ctx);
 
 static void test_photo(RsCtx *ctx)
 {
-    RsImage *photo = load_photo(ctx);
+    RsImage *photo = test_load_data(ctx, "astronaut.png");
     if (!photo) {
         printf("rt_adjust: GFX_DATA photo not found, photo checks skipped\n");
         return;
@@ -655,24 +655,6 @@ static void test_photo(RsCtx *ctx)
     rs_image_free(ctx, photo);
 }
 
-static RsImage *load_photo(RsCtx *ctx)
-{
-    const char *dir = getenv("GFX_DATA");
-    char path[1024];
-    snprintf(path, sizeof path, "%s/astronaut.png", dir ? dir : "../../../../examples/data");
-    png_image pi;
-    memset(&pi, 0, sizeof pi);
-    pi.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_file(&pi, path))
-        return NULL;
-    pi.format = PNG_FORMAT_RGBA;
-    RsImage *im = rs_image_new(ctx, (int)pi.width, (int)pi.height, NULL);
-    if (!im || !png_image_finish_read(&pi, NULL, im->px, (png_int_32)im->stride, NULL)) {
-        rs_image_free(ctx, im);
-        return NULL;
-    }
-    return im;
-}
 
 
 static void test_oom(void)

@@ -1,6 +1,7 @@
 /* Unit tests of runtime/ rs, image, canvas, doc and png_io. */
 #include "canvas.h"
 #include "check.h"
+#include "testpng.h"
 #include "doc.h"
 #include "png_io.h"
 
@@ -9,25 +10,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-/* Read a PNG back as RGBA with libpng's simplified API (test-side oracle). */
-static uint8_t *read_png(const char *path, int *w, int *h, int *format_out)
-{
-    png_image im;
-    memset(&im, 0, sizeof im);
-    im.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_file(&im, path))
-        return NULL;
-    *format_out = (int)im.format;
-    im.format = PNG_FORMAT_RGBA;
-    uint8_t *buf = malloc(PNG_IMAGE_SIZE(im));
-    if (!png_image_finish_read(&im, NULL, buf, 0, NULL)) {
-        free(buf);
-        return NULL;
-    }
-    *w = (int)im.width;
-    *h = (int)im.height;
-    return buf;
-}
 
 static void test_sizes(RsCtx *ctx)
 {
@@ -120,7 +102,7 @@ static void test_png_roundtrip(RsCtx *ctx)
     CHECK_INT(png_auto_color(im), PNG_RGBA);
     CHECK_INT(png_save(ctx, "rt_canvas.png", im, NULL), RS_OK);
     int w, h, fmt;
-    uint8_t *buf = read_png("rt_canvas.png", &w, &h, &fmt);
+    uint8_t *buf = test_read_png("rt_canvas.png", &w, &h, &fmt);
     CHECK(buf != NULL);
     if (buf) {
         CHECK_INT(w, 5);
@@ -133,7 +115,7 @@ static void test_png_roundtrip(RsCtx *ctx)
     uint8_t g[4] = {9, 9, 9, 255};
     rs_image_fill(im, g);
     CHECK_INT(png_save(ctx, "rt_canvas.png", im, NULL), RS_OK);
-    buf = read_png("rt_canvas.png", &w, &h, &fmt);
+    buf = test_read_png("rt_canvas.png", &w, &h, &fmt);
     CHECK(buf && fmt == PNG_FORMAT_GRAY && buf[0] == 9 && buf[3] == 255);
     free(buf);
     /* a failed save names the file and leaves nothing behind */

@@ -3,6 +3,7 @@
  * rank filters, seeded noise, effects, distortions, selections, bad
  * parameters, out of memory and stopping. */
 #include "check.h"
+#include "testpng.h"
 #include "filter.h"
 #include "png_io.h"
 
@@ -30,24 +31,6 @@ static int gray(const RsImage *im, int x, int y)
     return rs_px(im, x, y)[0];
 }
 
-static RsImage *load_photo(RsCtx *ctx)
-{
-    const char *dir = getenv("GFX_DATA");
-    char path[1024];
-    snprintf(path, sizeof path, "%s/astronaut.png", dir ? dir : "../../../../examples/data");
-    png_image pi;
-    memset(&pi, 0, sizeof pi);
-    pi.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_file(&pi, path))
-        return NULL;
-    pi.format = PNG_FORMAT_RGBA;
-    RsImage *im = rs_image_new(ctx, (int)pi.width, (int)pi.height, NULL);
-    if (!im || !png_image_finish_read(&pi, NULL, im->px, (png_int_32)im->stride, NULL)) {
-        rs_image_free(ctx, im);
-        return NULL;
-    }
-    return im;
-}
 
 static uint64_t hash(const RsImage *im)
 {
@@ -730,7 +713,7 @@ static void test_views(RsCtx *ctx)
 
 static void test_photo(RsCtx *ctx)
 {
-    RsImage *photo = load_photo(ctx);
+    RsImage *photo = test_load_data(ctx, "astronaut.png");
     if (!photo) {
         printf("rt_filter: GFX_DATA photo not found, photo checks skipped\n");
         return;

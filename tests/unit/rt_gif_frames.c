@@ -1,29 +1,13 @@
 /* Unit tests of runtime/frames: the PNG sequence writer and the contact
  * sheet (layout, box-filter scaling, failures). */
 #include "check.h"
+#include "testpng.h"
 #include "frames.h"
 
 #include <png.h>
 #include <stdlib.h>
 #include <unistd.h>
 
-static uint8_t *read_png(const char *path, int *w, int *h)
-{
-    png_image im;
-    memset(&im, 0, sizeof im);
-    im.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_file(&im, path))
-        return NULL;
-    im.format = PNG_FORMAT_RGBA;
-    uint8_t *buf = malloc(PNG_IMAGE_SIZE(im));
-    if (!png_image_finish_read(&im, NULL, buf, 0, NULL)) {
-        free(buf);
-        return NULL;
-    }
-    *w = (int)im.width;
-    *h = (int)im.height;
-    return buf;
-}
 
 static void test_sequence(RsCtx *ctx)
 {
@@ -49,7 +33,7 @@ static void test_sequence(RsCtx *ctx)
     for (int i = 0; i < 3; i++) {
         frames_seq_path(ctx, &seq, i, path, sizeof path);
         int w, h;
-        uint8_t *px = read_png(path, &w, &h);
+        uint8_t *px = test_read_png(path, &w, &h, NULL);
         CHECK(px && w == 3 && h == 2 && px[0] == 40 * i && px[2] == 200 && px[23] == 255);
         free(px);
         unlink(path);

@@ -2,6 +2,7 @@
  * patterns on a gray ramp, PSNR values, errors, out-of-memory and stop
  * paths, and the quality on a real photo. */
 #include "check.h"
+#include "testpng.h"
 #include "png_io.h"
 #include "quantize.h"
 
@@ -282,24 +283,6 @@ static void test_posterize(RsCtx *ctx)
     rs_image_free(ctx, im);
 }
 
-static RsImage *load_data(RsCtx *ctx, const char *name)
-{
-    const char *dir = getenv("GFX_DATA");
-    char path[1024];
-    snprintf(path, sizeof path, "%s/%s", dir ? dir : "../../../../examples/data", name);
-    png_image pi;
-    memset(&pi, 0, sizeof pi);
-    pi.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_file(&pi, path))
-        return NULL;
-    pi.format = PNG_FORMAT_RGBA;
-    RsImage *im = rs_image_new(ctx, (int)pi.width, (int)pi.height, NULL);
-    if (im && !png_image_finish_read(&pi, NULL, im->px, (png_int_32)im->stride, NULL)) {
-        rs_image_free(ctx, im);
-        return NULL;
-    }
-    return im;
-}
 
 /* The astronaut photo at 256 colours: quality floors (pngquant 256 scores
  * 37.69 dB with its dithering, 37.92 dB without: imaging.md 4.5), run to
@@ -307,7 +290,7 @@ static RsImage *load_data(RsCtx *ctx, const char *name)
  * at: rt_quantize_astronaut.png). */
 static void test_photo(RsCtx *ctx)
 {
-    RsImage *im = load_data(ctx, "astronaut.png");
+    RsImage *im = test_load_data(ctx, "astronaut.png");
     CHECK(im != NULL);
     if (!im)
         return;
