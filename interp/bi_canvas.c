@@ -148,19 +148,10 @@ static Value bi_canvas(Interp *I, BiArgs *a)
     return val_nil();
 }
 
-/* Paint for a colour value on the current document. */
-static RsPaint paint_of(Interp *I, Color c, RsOp op)
-{
-    if (c.index != COLOR_RGB)
-        return rs_paint_index(&interp_doc(I)->pal, c.index, op);
-    uint8_t rgba[4] = {c.r, c.g, c.b, c.a};
-    return rs_paint_rgba(rgba, op);
-}
-
 static Value bi_background(Interp *I, BiArgs *a)
 {
     ImgDoc *d = interp_doc(I);
-    RsPaint p = paint_of(I, bi_color(a, 0), RS_OP_COPY);
+    RsPaint p = bgi_paint(d, bi_to_bgi(bi_color(a, 0)), RS_OP_COPY);
     if (p.op == RS_OP_OVER)
         p.op = RS_OP_COPY; /* a translucent background replaces, not blends */
     img_layer_fill(d, d->layers[d->current], &p);

@@ -1,6 +1,7 @@
 /* bi_core: printing, maths, strings, lists, colours and state push/pop. */
 #include "bi_img.h"
 #include "builtins.h"
+#include "colorspace.h"
 #include "eval.h"
 #include "xmath.h"
 
@@ -488,15 +489,10 @@ static Value bi_hsv(Interp *I, BiArgs *a)
         bi_arg_error(I, a, 1, "saturation must be 0..1, got %g", s);
     if (!(v >= 0 && v <= 1))
         bi_arg_error(I, a, 2, "value must be 0..1, got %g", v);
-    double c = v * s, hp = h / 60, x = c * (1 - fabs(fmod(hp, 2) - 1)), m = v - c;
-    double rgb[3] = {0, 0, 0};
-    int sector = (int)hp % 6;
-    static const int order[6][3] = {{0, 1, 2}, {1, 0, 2}, {2, 0, 1}, {2, 1, 0}, {1, 2, 0}, {0, 2, 1}};
-    double vals[3] = {c, x, 0};
-    for (int k = 0; k < 3; k++)
-        rgb[k] = vals[order[sector][k]];
-    Color col = {(uint8_t)lround((rgb[0] + m) * 255), (uint8_t)lround((rgb[1] + m) * 255),
-                 (uint8_t)lround((rgb[2] + m) * 255), 255, COLOR_RGB};
+    double hsv[3] = {h, s, v}, rgb[3];
+    cs_hsv_to_rgb(hsv, rgb); /* runtime/colorspace.c */
+    Color col = {(uint8_t)lround(rgb[0] * 255), (uint8_t)lround(rgb[1] * 255),
+                 (uint8_t)lround(rgb[2] * 255), 255, COLOR_RGB};
     if (a->given[3])
         col.a = channel(I, a, 3);
     return val_color(col);

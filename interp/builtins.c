@@ -458,8 +458,6 @@ static bool is_point(Value v, int dim)
     return false;
 }
 
-static const uint8_t default_ega[16] = {0, 1, 2, 3, 4, 5, 20, 7, 56, 57, 58, 59, 60, 61, 62, 63};
-
 /* Does v fit the type set? Converts in place where a conversion is defined. */
 static bool fits(Value *v, uint32_t t)
 {
@@ -471,7 +469,7 @@ static bool fits(Value *v, uint32_t t)
             v->as.num < 1e9) {
             int idx = (int)v->as.num & 15; /* 4 bit planes: BGI colours wrap */
             uint8_t rgb[3];
-            rs_ega_rgb(default_ega[idx], rgb);
+            rs_default_rgb(idx, rgb);
             Color c = {rgb[0], rgb[1], rgb[2], 255, (uint8_t)idx};
             *v = val_color(c);
             return true;

@@ -1,48 +1,22 @@
 /* xmath: exact-where-expected degree trigonometry and the PRNG. */
 #include "xmath.h"
 
+#include "m3.h"
+
 #include <math.h>
 
 static const double PI = 3.14159265358979323846;
 
-/* sin of an angle already reduced to [0, 90], exact at 0, 30, 45, 60, 90. */
-static double sin_quarter(double r)
-{
-    if (r == 0)
-        return 0;
-    if (r == 30)
-        return 0.5;
-    if (r == 45)
-        return 0.70710678118654752440;
-    if (r == 60)
-        return 0.86602540378443864676;
-    if (r == 90)
-        return 1;
-    return sin(r * PI / 180);
-}
-
+/* The runtime's exact degree trigonometry (runtime/m3_math.c), without a
+ * negative zero (sin(180) prints as 0). */
 double xm_sind(double deg)
 {
-    if (!isfinite(deg))
-        return NAN;
-    double r = fmod(deg, 360);
-    if (r < 0)
-        r += 360;
-    double sign = 1;
-    if (r >= 180) {        /* sin(x + 180) = -sin(x) */
-        sign = -1;
-        r -= 180;
-    }
-    if (r > 90)            /* sin(180 - x) = sin(x) */
-        r = 180 - r;
-    return sign * sin_quarter(r) + 0.0;
+    return m3_sin_deg(deg) + 0.0;
 }
 
 double xm_cosd(double deg)
 {
-    if (!isfinite(deg))
-        return NAN;
-    return xm_sind(fmod(deg, 360) + 90);
+    return m3_cos_deg(deg) + 0.0;
 }
 
 double xm_tand(double deg)

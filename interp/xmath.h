@@ -1,7 +1,8 @@
 #ifndef GFX_XMATH_H
 #define GFX_XMATH_H
 /*
- * xmath: the language's maths in degrees, exact where a student expects it:
+ * xmath: the language's maths in degrees (on the runtime's m3_sin_deg and
+ * m3_cos_deg), exact where a student expects it:
  * sin(30) is 0.5, cos(90) is 0, sin(45) == cos(45), so rotate(90) prints a
  * clean matrix. Also the random number generator (xoroshiro128+, seeded by
  * splitmix64), deterministic from its seed.

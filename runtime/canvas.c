@@ -16,11 +16,16 @@ void rs_ega_rgb(int ega, uint8_t rgb[3])
     rgb[2] = (uint8_t)b;
 }
 
+void rs_default_rgb(int index, uint8_t rgb[3])
+{
+    rs_ega_rgb(default_ega[index & 15], rgb);
+}
+
 void rs_palette_default(RsPalette *pal)
 {
     for (int i = 0; i < 16; i++) {
         pal->ega[i] = (int8_t)default_ega[i];
-        rs_ega_rgb(default_ega[i], pal->rgb[i]);
+        rs_default_rgb(i, pal->rgb[i]);
     }
 }
 

@@ -54,6 +54,8 @@ typedef struct RsCanvas {
 
 /* The default BGI palette (EGA colours 0,1,2,3,4,5,20,7,56..63). */
 void rs_palette_default(RsPalette *pal);
+/* RGB of BGI colour index 0..15 (wrapping) in the default palette. */
+void rs_default_rgb(int index, uint8_t rgb[3]);
 
 /* RGB of an EGA colour number 0..63 (rgbRGB bits, 0x55/0xAA levels). */
 void rs_ega_rgb(int ega, uint8_t rgb[3]);
