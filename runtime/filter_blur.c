@@ -137,31 +137,10 @@ static void from_q7(const int16_t *src, uint8_t *dst, int npx, bool opaque)
 /* {====== 1-D kernels ======} */
 
 #if BLUR_AVX2
-/* AVX2 bodies of exact_h / exact_v: 16 values per step, same integers.
+/* AVX2 body of exact_v: 16 values per step, same integers.
  * Returns the number of values done (a multiple of 16). */
-__attribute__((target("avx2"))) static int exact_h_avx2(const int16_t *in, int16_t *out, int n,
-                                                        const int16_t *wq, int taps)
-{
-    int i = 0;
-    const __m256i half = _mm256_set1_epi32(8192);
-    for (; i + 16 <= n; i += 16) {
-        __m256i lo = half, hi = half;
-        for (int k = 0; k < taps; k += 2) {
-            __m256i a = _mm256_loadu_si256((const __m256i *)(in + i + 4 * k));
-            __m256i b = _mm256_loadu_si256((const __m256i *)(in + i + 4 * k + 4));
-            __m256i wk = _mm256_set1_epi32((int)(uint16_t)wq[k] | ((int)wq[k + 1] << 16));
-            lo = _mm256_add_epi32(lo, _mm256_madd_epi16(_mm256_unpacklo_epi16(a, b), wk));
-            hi = _mm256_add_epi32(hi, _mm256_madd_epi16(_mm256_unpackhi_epi16(a, b), wk));
-        }
-        /* unpack and pack both work within 128-bit lanes, so the order is restored */
-        __m256i r = _mm256_packs_epi32(_mm256_srai_epi32(lo, 14), _mm256_srai_epi32(hi, 14));
-        _mm256_storeu_si256((__m256i *)(out + i), r);
-    }
-    return i;
-}
-
-__attribute__((target("avx2"))) static int exact_v_avx2(int16_t *const *rows, int16_t *out, int n,
-                                                        const int16_t *wq, int taps)
+__attribute__((target("avx2"))) static int exact_v_avx2(const int16_t *const *rows, int16_t *out,
+                                                        int n, const int16_t *wq, int taps)
 {
     int i = 0;
     const __m256i half = _mm256_set1_epi32(8192);
@@ -174,6 +153,7 @@ __attribute__((target("avx2"))) static int exact_v_avx2(int16_t *const *rows, in
             lo = _mm256_add_epi32(lo, _mm256_madd_epi16(_mm256_unpacklo_epi16(a, b), wk));
             hi = _mm256_add_epi32(hi, _mm256_madd_epi16(_mm256_unpackhi_epi16(a, b), wk));
         }
+        /* unpack and pack both work within 128-bit lanes, so the order is restored */
         __m256i r = _mm256_packs_epi32(_mm256_srai_epi32(lo, 14), _mm256_srai_epi32(hi, 14));
         _mm256_storeu_si256((__m256i *)(out + i), r);
     }
@@ -181,28 +161,9 @@ __attribute__((target("avx2"))) static int exact_v_avx2(int16_t *const *rows, in
 }
 
 /* AVX-512BW: 32 values per step, same integers (lanes as in AVX2). */
-__attribute__((target("avx512bw"))) static int exact_h_avx512(const int16_t *in, int16_t *out,
-                                                              int n, const int16_t *wq, int taps)
-{
-    int i = 0;
-    const __m512i half = _mm512_set1_epi32(8192);
-    for (; i + 32 <= n; i += 32) {
-        __m512i lo = half, hi = half;
-        for (int k = 0; k < taps; k += 2) {
-            __m512i a = _mm512_loadu_si512((const void *)(in + i + 4 * k));
-            __m512i b = _mm512_loadu_si512((const void *)(in + i + 4 * k + 4));
-            __m512i wk = _mm512_set1_epi32((int)(uint16_t)wq[k] | ((int)wq[k + 1] << 16));
-            lo = _mm512_add_epi32(lo, _mm512_madd_epi16(_mm512_unpacklo_epi16(a, b), wk));
-            hi = _mm512_add_epi32(hi, _mm512_madd_epi16(_mm512_unpackhi_epi16(a, b), wk));
-        }
-        __m512i r = _mm512_packs_epi32(_mm512_srai_epi32(lo, 14), _mm512_srai_epi32(hi, 14));
-        _mm512_storeu_si512((void *)(out + i), r);
-    }
-    return i;
-}
-
-__attribute__((target("avx512bw"))) static int exact_v_avx512(int16_t *const *rows, int16_t *out,
-                                                              int n, const int16_t *wq, int taps)
+__attribute__((target("avx512bw"))) static int exact_v_avx512(const int16_t *const *rows,
+                                                              int16_t *out, int n,
+                                                              const int16_t *wq, int taps)
 {
     int i = 0;
     const __m512i half = _mm512_set1_epi32(8192);
@@ -232,42 +193,8 @@ static bool have_avx512(void)
 }
 #endif
 
-/* out[i] = round(sum_k wq[k]*in[i + 4k] / 16384), i < n, k < taps (even). */
-static void exact_h(const int16_t *in, int16_t *out, int n, const int16_t *wq, int taps)
-{
-    int i = 0;
-#if BLUR_AVX2
-    if (have_avx512())
-        i = exact_h_avx512(in, out, n, wq, taps);
-    else if (have_avx2())
-        i = exact_h_avx2(in, out, n, wq, taps);
-#endif
-#if BLUR_SSE2
-    const __m128i half = _mm_set1_epi32(8192);
-    for (; i + 8 <= n; i += 8) {
-        __m128i lo = half, hi = half;
-        for (int k = 0; k < taps; k += 2) {
-            __m128i a = _mm_loadu_si128((const __m128i *)(in + i + 4 * k));
-            __m128i b = _mm_loadu_si128((const __m128i *)(in + i + 4 * k + 4));
-            __m128i wk = _mm_set1_epi32((int)(uint16_t)wq[k] | ((int)wq[k + 1] << 16));
-            lo = _mm_add_epi32(lo, _mm_madd_epi16(_mm_unpacklo_epi16(a, b), wk));
-            hi = _mm_add_epi32(hi, _mm_madd_epi16(_mm_unpackhi_epi16(a, b), wk));
-        }
-        lo = _mm_srai_epi32(lo, 14);
-        hi = _mm_srai_epi32(hi, 14);
-        _mm_storeu_si128((__m128i *)(out + i), _mm_packs_epi32(lo, hi));
-    }
-#endif
-    for (; i < n; i++) {
-        int32_t acc = 8192;
-        for (int k = 0; k < taps; k++)
-            acc += wq[k] * in[i + 4 * k];
-        out[i] = (int16_t)(acc >> 14);
-    }
-}
-
 /* out[i] = round(sum_k wq[k]*rows[k][i] / 16384), taps even. */
-static void exact_v(int16_t *const *rows, int16_t *out, int n, const int16_t *wq, int taps)
+static void exact_v(const int16_t *const *rows, int16_t *out, int n, const int16_t *wq, int taps)
 {
     int i = 0;
 #if BLUR_AVX2
@@ -298,6 +225,16 @@ static void exact_v(int16_t *const *rows, int16_t *out, int n, const int16_t *wq
             acc += wq[k] * rows[k][i];
         out[i] = (int16_t)(acc >> 14);
     }
+}
+
+/* out[i] = round(sum_k wq[k]*in[i + 4k] / 16384): the same sum with row k
+ * starting k pixels further along the one padded line. */
+static void exact_h(const int16_t *in, int16_t *out, int n, const int16_t *wq, int taps)
+{
+    const int16_t *rows[BLUR_MAX_TAPS];
+    for (int k = 0; k < taps; k++)
+        rows[k] = in + 4 * k;
+    exact_v(rows, out, n, wq, taps);
 }
 
 /* Round a float in +-2^22 to the nearest integer, ties to even, as
@@ -502,7 +439,7 @@ static const int16_t *stage_push(Blur *b, int i, const int16_t *row, int16_t *ou
     s->count++;
     if (s->count < k)
         return NULL;
-    int16_t *rows[BLUR_MAX_TAPS];
+    const int16_t *rows[BLUR_MAX_TAPS];
     for (int t = 0; t < k; t++)
         rows[t] = s->ring + (size_t)((s->count + t) % k) * b->n;
     rows[k] = rows[k - 1]; /* weight 0: pads the last pair */
