@@ -33,10 +33,14 @@ endforeach()
 add_executable(lang_runner ${CMAKE_CURRENT_SOURCE_DIR}/lang_runner.c)
 target_compile_options(lang_runner PRIVATE ${GFX_WARN})
 file(GLOB_RECURSE GFX_LANG_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lang/*.gfx)
+# Each test directory gets its own output directory: names repeat across
+# directories (values/lists.gfx, stdlib/lists.gfx), and tests run in parallel.
 foreach(script ${GFX_LANG_TESTS})
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR}/lang ${script})
-  add_test(NAME lang/${rel}
-           COMMAND lang_runner $<TARGET_FILE:gfxlab> ${script} ${CMAKE_CURRENT_BINARY_DIR}/lang-out)
+  get_filename_component(reldir ${rel} DIRECTORY)
+  set(outdir ${CMAKE_CURRENT_BINARY_DIR}/lang-out/${reldir})
+  file(MAKE_DIRECTORY ${outdir})
+  add_test(NAME lang/${rel} COMMAND lang_runner $<TARGET_FILE:gfxlab> ${script} ${outdir})
 endforeach()
 
 # Shell-level tests (CLI behaviour, examples, golden images).
