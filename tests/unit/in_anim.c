@@ -7,6 +7,7 @@
  * golden hash of an animated text frame that was looked at as a PNG. */
 #include "bi_anim.h"
 #include "check.h"
+#include "testpng.h"
 #include "interp.h"
 
 #include <gif_lib.h>
@@ -447,9 +448,7 @@ static void test_golden_text(void)
     BiAnim *A = bi_anim(I);
     CHECK(A->target != NULL);
     if (A->target) {
-        uint64_t h = 0;
-        for (int y = 0; y < A->target->h; y++)
-            h = check_fnv(rs_px(A->target, 0, y), (size_t)A->target->w * 4, h);
+        uint64_t h = test_image_hash(A->target);
         if (h != 0x51115d9a2b3badcdULL)
             fprintf(stderr, "golden frame 9: hash 0x%016llxULL\n", (unsigned long long)h);
         CHECK(h == 0x51115d9a2b3badcdULL);

@@ -5,6 +5,7 @@
  * with nothing leaked when any allocation of an image script fails. */
 #include "builtins.h"
 #include "check.h"
+#include "testpng.h"
 #include "interp.h"
 
 #include <stdlib.h>
@@ -48,9 +49,7 @@ static uint64_t composite_hash(Interp *I)
     RsImage *im = img_doc_composite(&I->rs, interp_doc(I));
     if (!im)
         return 0;
-    uint64_t h = 0;
-    for (int y = 0; y < im->h; y++)
-        h = check_fnv(rs_px(im, 0, y), (size_t)im->w * 4, h);
+    uint64_t h = test_image_hash(im);
     rs_image_free(&I->rs, im);
     return h;
 }

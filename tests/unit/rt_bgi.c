@@ -3,6 +3,7 @@
  * transform path by golden hash, and bad input. */
 #include "bgi.h"
 #include "check.h"
+#include "testpng.h"
 #include "font8x8.h"
 #include "png_io.h"
 
@@ -79,9 +80,7 @@ static int picture(T *t, const char *const *rows)
 static uint64_t screen_hash(T *t)
 {
     RsImage *im = img_doc_composite(&t->ctx, t->d);
-    uint64_t h = 0;
-    for (int y = 0; y < im->h; y++)
-        h = check_fnv(rs_px(im, 0, y), (size_t)im->w * 4, h);
+    uint64_t h = test_image_hash(im);
     rs_image_free(&t->ctx, im);
     return h;
 }

@@ -3,6 +3,7 @@
  * (gray, bitmap with each method, duotone, indexed), channel split/merge and
  * failure paths. */
 #include "check.h"
+#include "testpng.h"
 #include "colorspace.h"
 #include "png_io.h"
 
@@ -179,14 +180,6 @@ static int count_white(const RsImage *im)
     return n;
 }
 
-static uint64_t hash_image(const RsImage *im)
-{
-    uint64_t h = 0;
-    for (int y = 0; y < im->h; y++)
-        h = check_fnv(rs_px(im, 0, y), (size_t)im->w * 4, h);
-    return h;
-}
-
 static void test_mode_gray_bitmap(RsCtx *ctx)
 {
     CsMode m;
@@ -257,7 +250,7 @@ static void test_bitmap_golden(RsCtx *ctx)
         m.bitmap = (CsBitmap)i;
         RsImage *im = ramp(ctx, 256, 64, 0);
         CHECK_INT(cs_apply_mode(ctx, im, &m), RS_OK);
-        uint64_t h = hash_image(im);
+        uint64_t h = test_image_hash(im);
         if (getenv("GFX_WRITE_PNG")) {
             char path[64];
             snprintf(path, sizeof path, "rt_color_%s.png", names[i]);
@@ -504,7 +497,6 @@ static void test_channel_values(RsCtx *ctx)
         rs_image_free(ctx, ch[i]);
     rs_image_free(ctx, im);
 }
-
 
 /* Out of memory at every allocation of split and Floyd-Steinberg. */
 static void test_oom(void)

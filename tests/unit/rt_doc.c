@@ -3,6 +3,7 @@
  * adjustment layers, layer styles, moving layers and masks, colour modes,
  * rendering one layer, and failure paths. */
 #include "check.h"
+#include "testpng.h"
 #include "doc.h"
 #include "png_io.h"
 #include "select.h"
@@ -27,14 +28,6 @@ static bool is_rgba(const uint8_t *p, int r, int g, int b, int a)
                     __LINE__, q_[0], q_[1], q_[2], q_[3], r, g, b, a);                      \
         CHECK(is_rgba(q_, r, g, b, a));                                                     \
     } while (0)
-
-static uint64_t hash_image(const RsImage *im)
-{
-    uint64_t h = 0;
-    for (int y = 0; y < im->h; y++)
-        h = check_fnv(rs_px(im, 0, y), (size_t)im->w * 4, h);
-    return h;
-}
 
 /* Fill the rectangle [x0,x1] x [y0,y1] of layer l with an RGBA colour. */
 static void rect(ImgDoc *d, ImgLayer *l, int x0, int y0, int x1, int y1, const uint8_t rgba[4])
@@ -620,9 +613,9 @@ static void test_styles_golden(RsCtx *ctx)
     ImgDoc *d = styled_scene(ctx);
     RsImage *out = img_doc_composite(ctx, d);
     CHECK(out != NULL);
-    uint64_t h = hash_image(out);
+    uint64_t h = test_image_hash(out);
     RsImage *one = img_doc_render_layer(ctx, d, 2); /* the sun alone, glow and stroke */
-    uint64_t h1 = hash_image(one);
+    uint64_t h1 = test_image_hash(one);
     if (getenv("GFX_WRITE_PNG")) {
         png_save(ctx, "rt_doc_scene.png", out, NULL);
         png_save(ctx, "rt_doc_sun.png", one, NULL);
@@ -683,7 +676,6 @@ static void test_modes(RsCtx *ctx)
     CHECK_INT(d->mode.kind, CS_MODE_BITMAP);
     img_doc_free(ctx, d);
 }
-
 
 /* Every allocation of composite, merge down, flatten and duplicate fails in
  * turn on the styled scene: each fails cleanly with "out of memory" and

@@ -31,15 +31,6 @@ static int gray(const RsImage *im, int x, int y)
     return rs_px(im, x, y)[0];
 }
 
-
-static uint64_t hash(const RsImage *im)
-{
-    uint64_t h = 0;
-    for (int y = 0; y < im->h; y++)
-        h = check_fnv(rs_px(im, 0, y), (size_t)im->w * 4, h);
-    return h;
-}
-
 /* {====== Edge modes and kernels ======} */
 
 static void test_edge_index(void)
@@ -741,7 +732,7 @@ static void test_photo(RsCtx *ctx)
         char path[64];
         snprintf(path, sizeof path, "rt_filter_%s.png", names[op]);
         png_save(ctx, path, a, NULL);
-        uint64_t h = hash(a);
+        uint64_t h = test_image_hash(a);
         if (h != want[op])
             printf("%s: hash 0x%016" PRIx64 "\n", names[op], h);
         CHECK(h == want[op]);
@@ -754,7 +745,6 @@ static void test_photo(RsCtx *ctx)
 }
 
 /* {====== Failure paths ======} */
-
 
 static void test_oom(void)
 {

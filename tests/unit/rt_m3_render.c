@@ -5,6 +5,7 @@
  *
  * Set M3_DUMP=dir to write every image the test checks as PNG files. */
 #include "check.h"
+#include "testpng.h"
 #include "m3.h"
 #include "png_io.h"
 
@@ -114,14 +115,6 @@ static long count_covered(const RsImage *a)
         for (int x = 0; x < a->w; x++)
             n += memcmp(rs_px(a, x, y), BG, 4) != 0;
     return n;
-}
-
-static uint64_t image_hash(const RsImage *im)
-{
-    uint64_t h = 0;
-    for (int y = 0; y < im->h; y++)
-        h = check_fnv(rs_px(im, 0, y), (size_t)im->w * 4, h);
-    return h;
 }
 
 /* {====== Exact coverage ======} */
@@ -692,7 +685,6 @@ static void test_big_mesh(void)
 
 /* {====== Failure paths: memory, stop ======} */
 
-
 static void test_oom(void)
 {
     static const char *const m[] = {"zbuffer", "scanline", "painter", "bsp", "none"};
@@ -905,7 +897,7 @@ static void test_labs(void)
         memcpy(r.bg, navy, 4);
         labs[k].build(&r);
         dump(r.im, labs[k].name);
-        uint64_t h = image_hash(r.im);
+        uint64_t h = test_image_hash(r.im);
         if (h != labs[k].hash)
             fprintf(stderr, "%s: hash 0x%016" PRIx64 "\n", labs[k].name, h);
         CHECK(h == labs[k].hash);

@@ -3,6 +3,7 @@
  * applying a filter inside a selection, the gray-plane helpers, and failure
  * paths (bad arguments, out of memory, stop). */
 #include "check.h"
+#include "testpng.h"
 #include "png_io.h"
 #include "select.h"
 
@@ -27,14 +28,6 @@ static void check_mask(const RsImage *s, const uint8_t *want, int line)
             }
         }
     CHECK_INT(bad, 0);
-}
-
-static uint64_t hash_image(const RsImage *im)
-{
-    uint64_t h = 0;
-    for (int y = 0; y < im->h; y++)
-        h = check_fnv(rs_px(im, 0, y), (size_t)im->w * 4, h);
-    return h;
 }
 
 static void test_rect(RsCtx *ctx)
@@ -214,10 +207,10 @@ static void test_ellipse(RsCtx *ctx)
     img_sel_ellipse(ctx, big, 40, 20, 10.5, 7.25, IMG_SEL_SUBTRACT);
     if (getenv("GFX_WRITE_PNG")) {
         png_save(ctx, "rt_select_ellipse.png", big, NULL);
-        printf("ellipse %016llx\n", (unsigned long long)hash_image(big));
+        printf("ellipse %016llx\n", (unsigned long long)test_image_hash(big));
     }
     /* viewed: a white 60x40 ellipse with a black 21x14.5 hole up and right */
-    CHECK(hash_image(big) == 0xff75422fb65c66a3ULL);
+    CHECK(test_image_hash(big) == 0xff75422fb65c66a3ULL);
     rs_image_free(ctx, big);
 }
 
@@ -409,7 +402,6 @@ static void test_apply_masked(RsCtx *ctx)
     rs_image_free(ctx, dst);
     rs_image_free(ctx, before);
 }
-
 
 /* Every allocation of every operation failing in turn: no leak, no crash,
  * "out of memory" as the reason. */

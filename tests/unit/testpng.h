@@ -1,11 +1,12 @@
 #ifndef GFX_TESTPNG_H
 #define GFX_TESTPNG_H
 /*
- * testpng: reading PNG files in the unit tests with libpng's simplified API
- * — an oracle independent of runtime/load.c — and loading the sample photos
- * (GFX_DATA, set by ctest, else examples/data seen from the test's own
- * directory).
+ * testpng: image helpers for the unit tests: reading PNG files with libpng's
+ * simplified API — an oracle independent of runtime/load.c —, loading the
+ * sample photos (GFX_DATA, set by ctest, else examples/data seen from the
+ * test's own directory) and the golden hash of an image's pixels.
  */
+#include "check.h"
 #include "image.h"
 
 #include <png.h>
@@ -49,6 +50,16 @@ static inline RsImage *test_load_data(RsCtx *ctx, const char *name)
         memcpy(rs_px(im, 0, y), px + (size_t)y * (size_t)w * 4, (size_t)w * 4);
     free(px);
     return im;
+}
+
+/* FNV-1a 64 of an image's pixels, row by row (padding excluded): the
+ * golden hashes of rendered pictures. */
+static inline uint64_t test_image_hash(const RsImage *im)
+{
+    uint64_t h = 0;
+    for (int y = 0; y < im->h; y++)
+        h = check_fnv(rs_px(im, 0, y), (size_t)im->w * 4, h);
+    return h;
 }
 
 #endif
