@@ -43,7 +43,7 @@ find_library(EDIT_LIBRARY edit)
 find_path(EDIT_INCLUDE_DIR editline/readline.h)
 
 # ---- runtime/: the graphics library (knows nothing of the language) ----
-file(GLOB GFX_RUNTIME_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/*.c)
+file(GLOB_RECURSE GFX_RUNTIME_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/*.c)
 add_library(gfx_runtime STATIC ${GFX_RUNTIME_SRC})
 target_include_directories(gfx_runtime PUBLIC ${CMAKE_SOURCE_DIR}/runtime)
 target_compile_options(gfx_runtime PRIVATE ${GFX_WARN})
@@ -68,7 +68,7 @@ target_include_directories(gfx_grammar PUBLIC ${CMAKE_SOURCE_DIR}/grammar ${CMAK
 target_compile_options(gfx_grammar PRIVATE ${GFX_WARN})
 
 # ---- interp/: values, evaluator, builtins, CLI ----
-file(GLOB GFX_INTERP_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/interp/*.c)
+file(GLOB_RECURSE GFX_INTERP_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/interp/*.c)
 list(REMOVE_ITEM GFX_INTERP_SRC ${CMAKE_SOURCE_DIR}/interp/main.c)
 add_library(gfx_interp STATIC ${GFX_INTERP_SRC})
 target_include_directories(gfx_interp PUBLIC ${CMAKE_SOURCE_DIR}/interp)

@@ -2,9 +2,9 @@
  * global state Turbo C's API implies (a screen, its BGI state, a context). */
 #include "graphics.h"
 
-#include "bgi.h"
-#include "doc.h"
-#include "png_io.h"
+#include "bgi/bgi.h"
+#include "image/doc.h"
+#include "codec/png_io.h"
 
 #include <stdio.h>
 #include <stdlib.h>

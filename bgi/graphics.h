@@ -3,7 +3,7 @@
 /*
  * graphics.h: Borland Turbo C / Borland C++ BGI graphics, compatible at the
  * source level, rendering headless into memory with gfxlab's runtime
- * (runtime/bgi.h, semantics in docs/bgi.md).
+ * (runtime/bgi/bgi.h, semantics in docs/bgi.md).
  *
  * initgraph gives a 640x480 16-colour screen (DETECT = VGA/VGAHI; the VGA,
  * EGA and CGA modes get their own sizes); initwindow(w, h) any size.

@@ -2,7 +2,7 @@
  * generated reference (see builtins.h). */
 #include "builtins.h"
 
-#include "bgi.h"
+#include "bgi/bgi.h"
 #include "eval.h"
 
 #include <math.h>
@@ -62,7 +62,7 @@ typedef struct BiRegistry {
     const BiSpec **p_hash;     /* open addressing by the Builtin's address (calls) */
     int hash_size;             /* power of two */
     char *sigbuf;              /* copies of signatures, cut into names */
-    BiConst *bgi;              /* every BGI constant by name (from runtime/bgi.c) */
+    BiConst *bgi;              /* every BGI constant by name (from runtime/bgi/bgi.c) */
 } BiRegistry;
 
 /* {====== Hashing ======} */

@@ -1,11 +1,11 @@
 /* cli: the gfxlab command line, the REPL and the implicit output file. */
 #include "cli.h"
 
-#include "bi_anim.h"
+#include "builtins/anim/bi_anim.h"
 #include "builtins.h"
 #include "diag.h"
 #include "interp.h"
-#include "png_io.h"
+#include "codec/png_io.h"
 
 #include <errno.h>
 #include <math.h>

@@ -15,12 +15,12 @@
  * it with every object, source and image it holds.
  */
 #include "ast.h"
-#include "bgi.h"
-#include "canvas.h"
-#include "doc.h"
-#include "rs.h"
-#include "text.h"
-#include "text_bgi.h"
+#include "bgi/bgi.h"
+#include "core/canvas.h"
+#include "image/doc.h"
+#include "core/rs.h"
+#include "text/text.h"
+#include "bgi/text_bgi.h"
 #include "value.h"
 
 #include <setjmp.h>

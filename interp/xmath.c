@@ -1,13 +1,13 @@
 /* xmath: exact-where-expected degree trigonometry and the PRNG. */
 #include "xmath.h"
 
-#include "m3.h"
+#include "render3d/m3.h"
 
 #include <math.h>
 
 static const double PI = 3.14159265358979323846;
 
-/* The runtime's exact degree trigonometry (runtime/m3_math.c), without a
+/* The runtime's exact degree trigonometry (runtime/render3d/m3_math.c), without a
  * negative zero (sin(180) prints as 0). */
 double xm_sind(double deg)
 {

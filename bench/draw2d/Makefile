@@ -3,11 +3,11 @@
 RT := ../../runtime
 CFLAGS ?= -O2
 override CFLAGS += -std=c17 -ffp-contract=off -D_POSIX_C_SOURCE=200809L -I$(RT) $(shell pkg-config --cflags cairo)
-SRC := bench_draw2d.c $(RT)/rs.c $(RT)/image.c $(RT)/canvas.c $(RT)/d2_line.c $(RT)/d2_poly.c \
-       $(RT)/d2_curve.c $(RT)/d2_clip.c $(RT)/d2_seed.c
+SRC := bench_draw2d.c $(RT)/core/rs.c $(RT)/core/image.c $(RT)/core/canvas.c $(RT)/raster2d/d2_line.c $(RT)/raster2d/d2_poly.c \
+       $(RT)/raster2d/d2_curve.c $(RT)/raster2d/d2_clip.c $(RT)/raster2d/d2_seed.c
 LIBS := $(shell pkg-config --libs cairo) -lm
 
-bench_draw2d: $(SRC) $(RT)/d2.h
+bench_draw2d: $(SRC) $(RT)/raster2d/d2.h
 	$(CC) $(CFLAGS) -o $@ $(SRC) $(LIBS)
 
 run: bench_draw2d

@@ -4,8 +4,8 @@
  * 10k filled polygons, 10k filled circles. Prints each time (best of N
  * runs) and the ratios ours/cairo: of the best times, and the median of
  * the per-run ratios (each run times both sides back to back). Not a test: see README.md. */
-#include "canvas.h"
-#include "d2.h"
+#include "core/canvas.h"
+#include "raster2d/d2.h"
 
 #include <cairo.h>
 #include <math.h>

@@ -19,10 +19,10 @@
  * Every measurement is the minimum of RUNS runs (default 3) of the whole
  * process (anchors) or of the call (ours). The anchors read and write their
  * uncompressed formats, so the subtraction removes start-up and I/O. */
-#include "adjust.h"
-#include "filter.h"
-#include "png_io.h"
-#include "resample.h"
+#include "image/adjust.h"
+#include "image/filter.h"
+#include "codec/png_io.h"
+#include "image/resample.h"
 
 #include <fcntl.h>
 #include <png.h>

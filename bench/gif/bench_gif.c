@@ -7,8 +7,8 @@
  *   - ImageMagick `convert -delay 4 -loop 0 frames/[*].png out.gif`: time;
  * and the mean PSNR of every decoded GIF against the true-colour frames.
  * Usage: bench_gif OUTDIR PHOTO.png   (see README.md) */
-#include "gif_enc.h"
-#include "png_io.h"
+#include "codec/gif_enc.h"
+#include "codec/png_io.h"
 
 #include <gif_lib.h>
 #include <math.h>

@@ -7,10 +7,10 @@
  *   input (one run, as the issue asks); our time covers load + optimize +
  *   write, optipng's its whole process. Our output is decoded again and
  *   compared with the input pixels. */
-#include "image.h"
-#include "load.h"
-#include "png_io.h"
-#include "png_opt.h"
+#include "core/image.h"
+#include "codec/load.h"
+#include "codec/png_io.h"
+#include "codec/png_opt.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -8,10 +8,10 @@
  * Usage: bench_png_quant OUTDIR FILE.png...
  *   Each tool runs once per input. Our time covers load + quantize + encode
  *   + write; pngquant's and optipng's are their whole processes. */
-#include "image.h"
-#include "load.h"
-#include "png_opt.h"
-#include "quantize.h"
+#include "core/image.h"
+#include "codec/load.h"
+#include "codec/png_opt.h"
+#include "codec/quantize.h"
 
 #include <math.h>
 #include <stdbool.h>

@@ -2,7 +2,7 @@
  * photos, one run, printing sizes (after optipng -o2 on both), PSNR against
  * the original (ImageMagick `compare -metric PSNR` and our qz_psnr), times
  * and ratios. Usage: bench_quantize OUTDIR IMAGE.png...   (see README.md) */
-#include "quantize.h"
+#include "codec/quantize.h"
 
 #include <png.h>
 #include <stdio.h>

@@ -9,6 +9,6 @@ OUT=${1:-/tmp/gfx-bench-quantize}
 DATA=${GFX_DATA:-$HERE/../../examples/data}
 mkdir -p "$OUT"
 gcc -std=c17 -O2 -ffp-contract=off -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -I"$R" \
-    "$HERE/bench_quantize.c" "$R/quantize.c" "$R/indexed.c" "$R/image.c" "$R/rs.c" \
+    "$HERE/bench_quantize.c" "$R/codec/quantize.c" "$R/core/indexed.c" "$R/core/image.c" "$R/core/rs.c" \
     -lpng -lm -o "$OUT/bench_quantize"
 "$OUT/bench_quantize" "$OUT" "$DATA/astronaut.png" "$DATA/coffee.png"

@@ -4,8 +4,8 @@
  * sphere, depth test on, no culling, no lighting. Prints the best and median
  * time of each side over the runs, triangles/s, pixels written/s and the
  * ratios. Run with LP_NUM_THREADS=1 (see README.md). */
-#include "m3.h"
-#include "png_io.h"
+#include "render3d/m3.h"
+#include "codec/png_io.h"
 
 #include <GL/gl.h>
 #include <GL/osmesa.h>

@@ -1,4 +1,4 @@
-/* Unit tests of the 3D builtins (interp/bi_3d.c) for what scripts cannot
+/* Unit tests of the 3D builtins (interp/builtins/bi_3d.c) for what scripts cannot
  * check on their own: every allocation failing in turn during a 3D script
  * (a clean error, no leak under ASan), the scene's face limit and the OBJ
  * face limit at their edges (with models generated here), a step limit
@@ -8,7 +8,7 @@
 #include "builtins.h"
 #include "check.h"
 #include "interp.h"
-#include "m3.h"
+#include "render3d/m3.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,11 +1,11 @@
-/* Unit tests of the animation builtins (interp/bi_anim*.c) for what scripts
+/* Unit tests of the animation builtins (interp/builtins/anim/bi_anim*.c) for what scripts
  * cannot check themselves: the GIFs they write, decoded with giflib (frame
  * count, delays, loop count, composed pixels); --frame N with onion skin
  * (through the entry points the CLI calls); the progress hook; the
  * implicit NAME.gif; state put back after an error inside a timeline (the
  * REPL goes on); memory that does not grow with the frame count; and a
  * golden hash of an animated text frame that was looked at as a PNG. */
-#include "bi_anim.h"
+#include "builtins/anim/bi_anim.h"
 #include "check.h"
 #include "testpng.h"
 #include "interp.h"

@@ -1,4 +1,4 @@
-/* Unit tests of the image builtins (interp/bi_img*.c) for what scripts
+/* Unit tests of the image builtins (interp/builtins/image/bi_img*.c) for what scripts
  * cannot check: golden hashes of the four image examples (labs 10, 11, 13,
  * 14, whose pictures were looked at), clean-up after an error inside a
  * mask or adjustment block (the REPL goes on), and a clean "out of memory"

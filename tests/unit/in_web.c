@@ -1,16 +1,16 @@
-/* Unit tests of the web domain (interp/bi_io*.c) for what scripts cannot
+/* Unit tests of the web domain (interp/builtins/io/bi_io*.c) for what scripts cannot
  * see: the PNG files save() writes decode to exactly the composite (plain
  * and optimize: true), colors: and max_kb: keep their promises, layer: is
  * the layer rendered alone, the document geometry builtins move every layer,
  * index plane and mask together, and an allocation failure anywhere in them
  * is a clean error (ASan checks that nothing leaks). */
-#include "bi_io_priv.h"
+#include "builtins/io/bi_io_priv.h"
 #include "builtins.h"
 #include "check.h"
 #include "interp.h"
-#include "load.h"
-#include "quantize.h"
-#include "resample.h"
+#include "codec/load.h"
+#include "codec/quantize.h"
+#include "image/resample.h"
 
 #include <gif_lib.h>
 #include <jpeglib.h>

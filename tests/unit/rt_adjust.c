@@ -1,10 +1,10 @@
 /* Unit tests of runtime/adjust: tone and colour adjustments on gray ramps
  * with hand-worked values, gray conversions, gray to colour, histograms,
  * auto levels, equalization, selections, bad parameters and out of memory. */
-#include "adjust.h"
+#include "image/adjust.h"
 #include "check.h"
 #include "testpng.h"
-#include "png_io.h"
+#include "codec/png_io.h"
 
 #include <png.h>
 #include <stdlib.h>

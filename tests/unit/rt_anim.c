@@ -1,6 +1,6 @@
 /* Unit tests of runtime/anim: easing values at known t (worked out by hand
  * from the easings.net formulas), tweens, keyframes and arc-length paths. */
-#include "anim.h"
+#include "anim/anim.h"
 #include "check.h"
 
 #include <stdlib.h>

@@ -1,11 +1,11 @@
 /* Unit tests of runtime/bgi: Borland semantics (palette, background,
  * patterns, styles, viewport, CP, write modes, fills, text, images), the
  * transform path by golden hash, and bad input. */
-#include "bgi.h"
+#include "bgi/bgi.h"
 #include "check.h"
 #include "testpng.h"
-#include "font8x8.h"
-#include "png_io.h"
+#include "bgi/font8x8.h"
+#include "codec/png_io.h"
 
 #include <stdlib.h>
 

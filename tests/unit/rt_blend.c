@@ -5,7 +5,7 @@
  * Notation in the comments: bytes are shown as value/255 (51 = 0.2,
  * 102 = 0.4, 153 = 0.6, 204 = 0.8); a result v in [0,1] is stored as the
  * nearest byte of 255 v. */
-#include "blend.h"
+#include "image/blend.h"
 #include "check.h"
 
 typedef struct Case {

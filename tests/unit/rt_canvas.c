@@ -1,9 +1,9 @@
 /* Unit tests of runtime/ rs, image, canvas, doc and png_io. */
-#include "canvas.h"
+#include "core/canvas.h"
 #include "check.h"
 #include "testpng.h"
-#include "doc.h"
-#include "png_io.h"
+#include "image/doc.h"
+#include "codec/png_io.h"
 
 #include <png.h>
 #include <stdlib.h>

@@ -4,8 +4,8 @@
  * failure paths. */
 #include "check.h"
 #include "testpng.h"
-#include "colorspace.h"
-#include "png_io.h"
+#include "image/colorspace.h"
+#include "codec/png_io.h"
 
 #include <stdlib.h>
 

@@ -2,9 +2,9 @@
  * (derived by hand in the comments), styles, patterns, clipping, fills,
  * the clipping algorithms and bad input. */
 #include "check.h"
-#include "d2.h"
-#include "doc.h"
-#include "png_io.h"
+#include "raster2d/d2.h"
+#include "image/doc.h"
+#include "codec/png_io.h"
 
 #include <stdlib.h>
 

@@ -1,8 +1,8 @@
 /* runtime/d2: seed fills of the largest canvas the limits allow
  * (8192 x 8192 = 256 MiB of RGBA) without recursion, with rs_tick. */
 #include "check.h"
-#include "d2.h"
-#include "doc.h"
+#include "raster2d/d2.h"
+#include "image/doc.h"
 
 static int ticks(void *ud, uint64_t work)
 {

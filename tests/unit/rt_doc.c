@@ -4,9 +4,9 @@
  * rendering one layer, and failure paths. */
 #include "check.h"
 #include "testpng.h"
-#include "doc.h"
-#include "png_io.h"
-#include "select.h"
+#include "image/doc.h"
+#include "codec/png_io.h"
+#include "image/select.h"
 
 #include <stdlib.h>
 

@@ -4,8 +4,8 @@
  * parameters, out of memory and stopping. */
 #include "check.h"
 #include "testpng.h"
-#include "filter.h"
-#include "png_io.h"
+#include "image/filter.h"
+#include "codec/png_io.h"
 
 #include <png.h>
 #include <stdlib.h>

@@ -2,7 +2,7 @@
  * and composed here following each frame's disposal, loop counts, palette
  * strategies, cropping, transparency, disposal choices, failure paths. */
 #include "check.h"
-#include "gif_enc.h"
+#include "codec/gif_enc.h"
 
 #include <dirent.h>
 #include <gif_lib.h>

@@ -2,7 +2,7 @@
  * sheet (layout, box-filter scaling, failures). */
 #include "check.h"
 #include "testpng.h"
-#include "frames.h"
+#include "anim/frames.h"
 
 #include <png.h>
 #include <stdlib.h>

@@ -2,7 +2,7 @@
  * palette + tRNS, 16-bit, interlaced, gAMA), limits, bad files, OOM. The
  * test files are written here with libpng's write API, into memory. */
 #include "check.h"
-#include "load.h"
+#include "codec/load.h"
 
 #include <png.h>
 #include <stdlib.h>

@@ -5,8 +5,8 @@
  * mutated with their CRCs fixed up, so that the damage reaches the decoder
  * instead of stopping at the CRC check. */
 #include "check.h"
-#include "load.h"
-#include "png_opt.h"
+#include "codec/load.h"
+#include "codec/png_opt.h"
 
 #include <gif_lib.h>
 #include <stdlib.h>

@@ -3,7 +3,7 @@
  * loop count (files written here with giflib); bad rectangles, bad indices,
  * empty frames, truncation and oversized screens (files crafted by hand). */
 #include "check.h"
-#include "load.h"
+#include "codec/load.h"
 
 #include <gif_lib.h>
 #include <stdlib.h>

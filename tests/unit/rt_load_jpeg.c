@@ -2,7 +2,7 @@
  * the Adobe (inverted) convention, EXIF orientation, truncation, corruption
  * and oversized headers. The files are written here with libjpeg. */
 #include "check.h"
-#include "load.h"
+#include "codec/load.h"
 
 #include <stdlib.h>
 

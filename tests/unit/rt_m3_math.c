@@ -1,7 +1,7 @@
 /* Unit tests of runtime/m3 math: degree trig, 4x4 transforms, inverse,
  * printing, view and projection matrices (expected values by hand). */
 #include "check.h"
-#include "m3.h"
+#include "render3d/m3.h"
 
 #include <stdlib.h>
 

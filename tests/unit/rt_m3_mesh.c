@@ -2,7 +2,7 @@
  * winding, placement, argument errors, mesh from lists, the OBJ reader and
  * out-of-memory paths. */
 #include "check.h"
-#include "m3.h"
+#include "render3d/m3.h"
 
 #include <stdlib.h>
 

@@ -6,8 +6,8 @@
  * Set M3_DUMP=dir to write every image the test checks as PNG files. */
 #include "check.h"
 #include "testpng.h"
-#include "m3.h"
-#include "png_io.h"
+#include "render3d/m3.h"
+#include "codec/png_io.h"
 
 #include <stdlib.h>
 

@@ -4,9 +4,9 @@
  * indexed images, colors:/max_kb: (with a tiny test quantizer), bad input,
  * atomic writes, out of memory and stop requests. */
 #include "check.h"
-#include "load.h"
-#include "png_io.h"
-#include "png_opt.h"
+#include "codec/load.h"
+#include "codec/png_io.h"
+#include "codec/png_opt.h"
 
 #include <dirent.h>
 #include <png.h>

@@ -3,8 +3,8 @@
  * paths, and the quality on a real photo. */
 #include "check.h"
 #include "testpng.h"
-#include "png_io.h"
-#include "quantize.h"
+#include "codec/png_io.h"
+#include "codec/quantize.h"
 
 #include <png.h>
 #include <stdlib.h>

@@ -3,9 +3,9 @@
  * premultiplied alpha, size errors, crop / trim / canvas size exact
  * rectangles, fit rectangles, drawing with clipping, OOM and stop. */
 #include "check.h"
-#include "load.h"
-#include "png_io.h"
-#include "resample.h"
+#include "codec/load.h"
+#include "codec/png_io.h"
+#include "image/resample.h"
 
 #include <stdlib.h>
 

@@ -4,8 +4,8 @@
  * paths (bad arguments, out of memory, stop). */
 #include "check.h"
 #include "testpng.h"
-#include "png_io.h"
-#include "select.h"
+#include "codec/png_io.h"
+#include "image/select.h"
 
 #include <stdlib.h>
 

@@ -4,7 +4,7 @@
  * line gap 0, units per em 2048), alignment and rotation of the ink box,
  * invalid UTF-8, bad styles, allocation failure and the work hook. */
 #include "check.h"
-#include "text.h"
+#include "text/text.h"
 
 #include <stdlib.h>
 #include <unistd.h>

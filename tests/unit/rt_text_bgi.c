@@ -2,7 +2,7 @@
  * txt_bgi_draw draws, follows the user-to-canvas transform, and measures
  * like txt_bgi_width/height. */
 #include "check.h"
-#include "text_bgi.h"
+#include "bgi/text_bgi.h"
 
 #include <stdlib.h>
 

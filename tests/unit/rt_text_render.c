@@ -5,8 +5,8 @@
  * BGI stroked-font adapter. Golden hashes hold for FreeType 2.12 (Debian 12)
  * with fonts-dejavu-core 2.37. */
 #include "check.h"
-#include "png_io.h"
-#include "text.h"
+#include "codec/png_io.h"
+#include "text/text.h"
 
 #include <stdlib.h>
 

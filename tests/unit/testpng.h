@@ -2,12 +2,12 @@
 #define GFX_TESTPNG_H
 /*
  * testpng: image helpers for the unit tests: reading PNG files with libpng's
- * simplified API — an oracle independent of runtime/load.c —, loading the
+ * simplified API — an oracle independent of runtime/codec/load.c —, loading the
  * sample photos (GFX_DATA, set by ctest, else examples/data seen from the
  * test's own directory) and the golden hash of an image's pixels.
  */
 #include "check.h"
-#include "image.h"
+#include "core/image.h"
 
 #include <png.h>
 #include <stdint.h>

@@ -1,0 +1,47 @@
+#ifndef GFX_PNG_IO_H
+#define GFX_PNG_IO_H
+/*
+ * png_io: PNG output (and, later, input) through libpng.
+ *
+ * Files are written atomically: the bytes go to a temporary file in the
+ * target's directory, which is renamed over the target only when complete, so
+ * a failed or interrupted save never leaves a partial file. Output is
+ * deterministic: no time or text chunks, fixed compression settings.
+ */
+#include "core/image.h"
+
+#include <stdbool.h>
+#include <stdio.h>
+
+/* Colour type choices for png_save. */
+typedef enum PngColor {
+    PNG_AUTO = 0,  /* smallest of gray / gray+alpha / RGB / RGBA that is lossless */
+    PNG_GRAY,
+    PNG_GRAY_ALPHA,
+    PNG_RGB,
+    PNG_RGBA
+} PngColor;
+
+typedef struct PngSaveOpts {
+    PngColor color;   /* colour type; PNG_AUTO picks by content */
+    int level;        /* zlib level 0..9; -1 = default (6) */
+} PngSaveOpts;
+
+/* Write im to path as PNG, atomically. Returns RS_OK or RS_ERR with ctx->err
+ * naming the reason ("cannot write 'out/x.png': No such file or directory"). */
+int png_save(RsCtx *ctx, const char *path, const RsImage *im, const PngSaveOpts *opts);
+
+/* The colour type PNG_AUTO would choose for im. */
+PngColor png_auto_color(const RsImage *im);
+
+/* {====== Atomic files (shared by every writer) ======} */
+
+/* Open a temporary file beside path for writing; *tmp receives its name
+ * (owned, free with rs_free). NULL on failure with ctx->err set. */
+FILE *rs_atomic_open(RsCtx *ctx, const char *path, char **tmp);
+
+/* Finish an atomic write: close f and rename tmp over path when ok is true,
+ * otherwise remove tmp. Frees tmp. Returns RS_OK or RS_ERR. */
+int rs_atomic_close(RsCtx *ctx, FILE *f, char *tmp, const char *path, bool ok);
+
+#endif
