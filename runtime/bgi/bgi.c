@@ -106,13 +106,6 @@ void bgi_graphdefaults(BgiState *st, ImgDoc *d)
     d->bkcolor = 0;
 }
 
-void bgi_initgraph(BgiState *st, ImgDoc *d)
-{
-    bgi_graphdefaults(st, d);
-    bgi_cleardevice(st, d);
-    st->result = BGI_grOk;
-}
-
 int bgi_graphresult(BgiState *st)
 {
     int r = st->result;

@@ -240,6 +240,13 @@ static void set_arc(BgiState *st, int x, int y, int rx, int ry, int a0, int a1)
 
 /* {====== Public calls ======} */
 
+void bgi_initgraph(BgiState *st, ImgDoc *d)
+{
+    bgi_graphdefaults(st, d);
+    bgi_cleardevice(st, d);
+    st->result = BGI_grOk;
+}
+
 void bgi_cleardevice(BgiState *st, ImgDoc *d)
 {
     RsPaint p = rs_paint_index(&d->pal, 0, RS_OP_COPY);

@@ -1,6 +1,7 @@
 /* filter: edge modes, general convolution, sharpen, unsharp mask, emboss,
  * edge detection and motion blur (see filter.h). The blurs are in
- * filter_blur.c, the rank filters in filter_rank.c.
+ * filter_blur.c, the rank filters in filter_rank.c, the edge index of every
+ * filter in flt_priv.c.
  *
  * flt_convolve has two paths with the same results: kernels with integer
  * weights, an integer divisor and an integer bias (sharpen, emboss, edge
@@ -36,24 +37,6 @@ int flt_edge_parse(const char *name)
         if (strcmp(name, edge_names[i]) == 0)
             return i;
     return -1;
-}
-
-int flt_edge_index(int i, int n, FltEdge e)
-{
-    if (i >= 0 && i < n)
-        return i;
-    if (e == FLT_EDGE_WRAP) {
-        int m = i % n;
-        return m < 0 ? m + n : m;
-    }
-    if (e == FLT_EDGE_MIRROR) {
-        if (n == 1)
-            return 0;
-        int p = 2 * n - 2, m = i % p;
-        m = m < 0 ? m + p : m;
-        return m < n ? m : p - m;
-    }
-    return i < 0 ? 0 : n - 1;
 }
 
 /* {====== Kernel checks ======} */

@@ -5,6 +5,26 @@
 #include <math.h>
 #include <string.h>
 
+/* The source index of position i in a row or column of n under edge mode e
+ * (declared in filter.h: every filter and the blurs use it). */
+int flt_edge_index(int i, int n, FltEdge e)
+{
+    if (i >= 0 && i < n)
+        return i;
+    if (e == FLT_EDGE_WRAP) {
+        int m = i % n;
+        return m < 0 ? m + n : m;
+    }
+    if (e == FLT_EDGE_MIRROR) {
+        if (n == 1)
+            return 0;
+        int p = 2 * n - 2, m = i % p;
+        m = m < 0 ? m + p : m;
+        return m < n ? m : p - m;
+    }
+    return i < 0 ? 0 : n - 1;
+}
+
 int fltp_check(RsCtx *ctx, const char *op, const RsImage *img, const RsImage *sel)
 {
     if (!img)

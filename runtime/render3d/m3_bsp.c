@@ -312,8 +312,9 @@ static double scene_eps(const M3WList *l)
     return 1e-9 * (1 + s);
 }
 
-int m3_bsp(M3R *r, M3WList *l)
+int m3_bsp(M3R *r)
 {
+    M3WList *l = r->world;
     Bsp b;
     memset(&b, 0, sizeof b);
     b.r = r;

@@ -132,6 +132,22 @@ typedef enum M3Stream {
     M3_PAINT = 2    /* paint it now with its edges, no depth (none, bsp) */
 } M3Stream;
 
+/* A face in world space, as the BSP method takes it. */
+typedef struct M3WPoly {
+    int first, n;     /* vertices in the world pool */
+    uint8_t flags;    /* M3P_FILL / M3P_EDGES */
+    RsPaint paint;    /* shaded colour */
+    RsPaint edge;     /* edge colour */
+} M3WPoly;
+
+typedef struct M3WList {
+    M3WPoly *p;       /* faces */
+    int np, capp;
+    M3Vec3 *v;        /* vertex pool */
+    uint8_t *e;       /* edge flag per pool vertex */
+    size_t nv, capv;
+} M3WList;
+
 typedef struct M3R {
     RsCtx *ctx;
     M3Stream stream;        /* what add does with each polygon */
@@ -150,10 +166,17 @@ typedef struct M3R {
     uint8_t *cea, *ceb;     /* ... and their edge flags, ccap entries each */
     int ccap;
     uint64_t ticked;        /* work already reported to rs_tick (see m3_tick) */
+    M3WList *world;         /* the faces in world space, for a method that takes them; or NULL */
     M3Vec4 cop;             /* world-space centre of projection (w 0: a direction) */
     M3Mat4 pv;              /* projection * view */
     double vx, vy, vw, vh;  /* viewport */
 } M3R;
+
+/* The files of the pipeline call each other in one direction only:
+ * m3_pipe (front end, method table) -> the methods (m3_zbuf, m3_scan,
+ * m3_paint, m3_bsp) -> m3_clip (the polygon list) -> m3_raster (pixels). */
+
+/* {====== m3_raster.c: pixels ======} */
 
 /* Write pixels [x0, x1) of row y with p's colour, clipped to the raster
  * rectangle: with ztest, only where p's depth is nearer than the buffer
@@ -168,50 +191,41 @@ void m3_draw_edges(M3R *r, const M3Poly *p, bool ztest);
 /* Paint polygons in list order without depth (none, painter and bsp
  * output): fill, then edges, polygon by polygon. RS_STOP if asked. */
 int m3_paint_in_order(M3R *r, const int *order, int n);
-
-/* Clip a face given in clip space (n vertices, edge flags per vertex) against
- * the view volume, project it and append it to the list. */
-int m3_emit(M3R *r, const M3Vec4 *clip, const uint8_t *edge, int n, uint8_t flags,
-            const RsPaint *paint, const RsPaint *edgepaint);
-
 /* Report the work done since the last call to rs_tick: the sum of the
  * stats counters (faces, pixels, depth tests, sort tests, ...), so a stop
  * request is seen after a bounded amount of real work. RS_STOP if asked. */
 int m3_tick(M3R *r);
 
+/* {====== m3_clip.c: the polygon list ======} */
+
+/* The view-volume planes clip-space vertex v is outside (bit k: plane k). */
+uint8_t m3_outcode(const M3Vec4 *v);
+/* A clip-space vertex (w > 0) in the viewport, in 1/256 pixel. */
+M3SVert m3_project(const M3R *r, const M3Vec4 *v, uint8_t edge);
 /* Reserve room for m more polygons with nv more vertices in the list. */
 int m3_reserve(M3R *r, size_t m, size_t nv);
+/* Append the polygon whose n vertices were just written at r->sv + r->nsv
+ * (room reserved), then act on it as r->stream says. */
+int m3_commit(M3R *r, int n, uint8_t flags, const RsPaint *paint, const RsPaint *edgepaint);
+/* Clip a face given in clip space (n vertices, edge flags per vertex) against
+ * the view volume, project it and append it to the list. */
+int m3_emit(M3R *r, const M3Vec4 *clip, const uint8_t *edge, int n, uint8_t flags,
+            const RsPaint *paint, const RsPaint *edgepaint);
 
-/* The hidden-surface methods, each over r's polygon list (the z-buffer has
+/* {====== The hidden-surface methods ======} */
+
+/* Each runs over r's polygon list once every face is in (the z-buffer has
  * filled its polygons as they came; it draws the edges). */
 int m3_zbuffer(M3R *r);
 int m3_scanline(M3R *r);
 int m3_painter(M3R *r);
 
-/* {====== BSP ======} */
-
-/* A face in world space, as the BSP method takes it. */
-typedef struct M3WPoly {
-    int first, n;     /* vertices in the world pool */
-    uint8_t flags;    /* M3P_FILL / M3P_EDGES */
-    RsPaint paint;    /* shaded colour */
-    RsPaint edge;     /* edge colour */
-} M3WPoly;
-
-typedef struct M3WList {
-    M3WPoly *p;       /* faces */
-    int np, capp;
-    M3Vec3 *v;        /* vertex pool */
-    uint8_t *e;       /* edge flag per pool vertex */
-    size_t nv, capv;
-} M3WList;
-
 /* Append a world face (copies the vertices and flags). */
 int m3_wlist_add(RsCtx *ctx, M3WList *l, const M3Vec3 *v, const uint8_t *e, int n,
                  uint8_t flags, const RsPaint *paint, const RsPaint *edgepaint);
 void m3_wlist_free(RsCtx *ctx, M3WList *l);
-/* Build a BSP tree of the faces, walk it back to front as seen from r->cop,
- * emit the faces in that order and paint them. */
-int m3_bsp(M3R *r, M3WList *l);
+/* Build a BSP tree of the faces in r->world, walk it back to front as seen
+ * from r->cop, emit the faces in that order and paint them. */
+int m3_bsp(M3R *r);
 
 #endif
