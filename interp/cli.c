@@ -1,4 +1,5 @@
-/* cli: the gfxlab command line, the REPL and the implicit output file. */
+/* cli: the gfxlab command line: options, running, the implicit output file
+ * (see cli.h; the REPL is in repl.c, the JSON report in report.c). */
 #include "cli.h"
 
 #include "builtins/anim/bi_anim.h"
@@ -15,32 +16,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#ifdef GFX_HAVE_EDITLINE
-#include <editline/readline.h>
-#endif
-
 #ifndef GFX_VERSION
 #define GFX_VERSION "0.0"
 #endif
-
-enum { EXIT_OK = 0, EXIT_USAGE = 64, EXIT_SYNTAX = 65, EXIT_RUNTIME = 70, EXIT_IO = 74 };
-
-typedef struct Define {
-    const char *name;
-    const char *value;
-} Define;
-
-typedef struct Options {
-    const char *script;     /* path, "-" for stdin, NULL for -e or the REPL */
-    const char *code;       /* -e */
-    const char *out_dir;    /* -o */
-    Define defs[64];
-    int ndefs;
-    Limits lim;
-    bool list_builtins, markdown, repl, quiet, check_only, sandbox;
-    const char *report;     /* --report FILE: a JSON summary of the run */
-    long frame;             /* --frame N, -1 = all */
-} Options;
 
 static const char usage_text[] =
     "usage: gfxlab [options] FILE      run a script (FILE - reads standard input)\n"
@@ -324,7 +302,7 @@ static void save_protected(Interp *I, void *ud)
 /* Write the canvas to path, inside the error boundary (composing the
  * layers may run out of memory). Returns 0, or an exit code after
  * printing why. */
-static int save_canvas(Interp *I, const char *path)
+int cli_save_canvas(Interp *I, const char *path)
 {
     SaveJob j = {path, RS_OK};
     int rc = interp_pcall(I, save_protected, &j);
@@ -341,7 +319,7 @@ static int save_canvas(Interp *I, const char *path)
 }
 
 /* The output directory's path for a file name. */
-static void out_path(Interp *I, const char *file, char *buf, size_t cap)
+void cli_out_path(Interp *I, const char *file, char *buf, size_t cap)
 {
     if (I->out_dir[0])
         snprintf(buf, cap, "%s/%s", I->out_dir, file);
@@ -354,7 +332,7 @@ static int frame_save(Interp *I, const Options *o, const char *stem)
 {
     char file[300], full[4400];
     snprintf(file, sizeof file, "%s.png", stem);
-    out_path(I, file, full, sizeof full);
+    cli_out_path(I, file, full, sizeof full);
     if (bi_anim_save_frame(I, full) != RS_OK) {
         diag_plain(stderr, "%s", I->rs.err);
         return EXIT_USAGE;
@@ -377,7 +355,7 @@ static int implicit_save(Interp *I, const Options *o, const char *name)
     if ((!I->touched && !anim) || I->saved)
         return EXIT_OK;
     snprintf(file, sizeof file, anim ? "%s.gif" : "%s.png", stem);
-    out_path(I, file, full, sizeof full);
+    cli_out_path(I, file, full, sizeof full);
     int rc = EXIT_OK;
     if (anim && bi_anim_save_implicit(I, full) != RS_OK) {
         diag_plain(stderr, "%s", I->rs.err);
@@ -385,7 +363,7 @@ static int implicit_save(Interp *I, const Options *o, const char *name)
     } else if (anim) {
         interp_note_output(I, full);
     } else {
-        rc = save_canvas(I, full);
+        rc = cli_save_canvas(I, full);
     }
     if (rc == EXIT_OK && !o->quiet)
         fprintf(stderr, "gfxlab: wrote %s\n", full);
@@ -427,84 +405,6 @@ static int run_file(Interp *I, const Options *o)
     int rc = run_source(I, o, std_in ? "<stdin>" : o->script, text, len);
     free(text);
     return rc;
-}
-
-/* {====== REPL ======} */
-
-static char *read_line(const char *prompt)
-{
-#ifdef GFX_HAVE_EDITLINE
-    if (isatty(0)) {
-        char *l = readline(prompt);
-        if (l && *l)
-            add_history(l);
-        return l;
-    }
-#endif
-    fputs(prompt, stdout);
-    fflush(stdout);
-    char *line = NULL;
-    size_t cap = 0;
-    ssize_t n = getline(&line, &cap, stdin);
-    if (n < 0) {
-        free(line);
-        return NULL;
-    }
-    if (n && line[n - 1] == '\n')
-        line[n - 1] = 0;
-    return line;
-}
-
-/* After each statement that drew, the canvas is written to gfxlab-repl.png
- * so an image viewer shows every line's effect. */
-static void repl_preview(Interp *I, const Options *o, bool *told)
-{
-    if (!I->touched)
-        return;
-    char full[4400];
-    out_path(I, "gfxlab-repl.png", full, sizeof full);
-    if (save_canvas(I, full) == EXIT_OK && !*told && !o->quiet) {
-        fprintf(stderr, "(the canvas is written to %s after every line)\n", full);
-        *told = true;
-    }
-    I->touched = false;
-}
-
-static int repl(Interp *I, const Options *o)
-{
-    if (!o->quiet)
-        printf("gfxlab %s — type statements; a bare expression prints its value; Ctrl-D quits\n",
-               GFX_VERSION);
-    char *buf = NULL;
-    size_t len = 0;
-    bool told = false;
-    for (;;) {
-        char *line = read_line(len ? ".. " : "> ");
-        if (!line)
-            break;
-        size_t n = strlen(line);
-        char *nb = realloc(buf, len + n + 2);
-        if (!nb) {
-            free(line);
-            break;
-        }
-        buf = nb;
-        memcpy(buf + len, line, n);
-        len += n;
-        buf[len++] = '\n';
-        buf[len] = 0;
-        free(line);
-        if (interp_check_complete(I, buf, len) < 0)
-            continue; /* incomplete: read a continuation line */
-        if (interp_run(I, "<repl>", buf, len, true))
-            diag_print(stderr, &I->err);
-        fflush(I->out);
-        repl_preview(I, o, &told);
-        len = 0;
-    }
-    free(buf);
-    putchar('\n'); /* end the last prompt's line */
-    return EXIT_OK;
 }
 
 /* {====== Entry ======} */
@@ -567,73 +467,6 @@ static int check_only(Interp *I, const Options *o)
     return rc;
 }
 
-/* {====== JSON report (for graders) ======} */
-
-static void json_str(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-        if (*p == '"' || *p == '\\')
-            fprintf(f, "\\%c", *p);
-        else if (*p < 0x20)
-            fprintf(f, "\\u%04x", *p);
-        else
-            fputc(*p, f);
-    }
-    fputc('"', f);
-}
-
-static const char *status_name(int rc)
-{
-    switch (rc) {
-    case EXIT_OK: return "ok";
-    case EXIT_USAGE: return "usage_error";
-    case EXIT_SYNTAX: return "syntax_error";
-    case EXIT_IO: return "io_error";
-    default: return "runtime_error";
-    }
-}
-
-static void write_error(FILE *f, const ErrorInfo *e)
-{
-    fputs("{\"message\": ", f);
-    json_str(f, e->msg);
-    if (e->src && e->loc.first_line > 0) {
-        fputs(", \"file\": ", f);
-        json_str(f, e->src->name);
-        fprintf(f, ", \"line\": %d, \"column\": %d", e->loc.first_line, e->loc.first_column);
-    }
-    fputs("}", f);
-}
-
-/* The report: what a grader needs without parsing the script's output. */
-static void write_report(const Options *o, Interp *I, int rc, double seconds)
-{
-    char *tmp;
-    RsCtx ctx;
-    rs_ctx_init(&ctx);
-    FILE *f = rs_atomic_open(&ctx, o->report, &tmp);
-    if (!f) {
-        diag_plain(stderr, "%s", ctx.err);
-        return;
-    }
-    fputs("{\"script\": ", f);
-    json_str(f, o->script ? o->script : "<-e>");
-    fprintf(f, ", \"status\": \"%s\", \"exit_code\": %d, \"error\": ", status_name(rc), rc);
-    if (rc && I && I->err.msg[0])
-        write_error(f, &I->err);
-    else
-        fputs("null", f);
-    fputs(", \"outputs\": [", f);
-    for (int i = 0; I && i < I->noutputs; i++) {
-        fputs(i ? ", " : "", f);
-        json_str(f, I->outputs[i]);
-    }
-    fprintf(f, "], \"steps\": %llu, \"peak_memory_bytes\": %zu, \"seconds\": %.3f}\n",
-            I ? (unsigned long long)I->steps : 0ull, I ? I->mem_peak : 0, seconds);
-    rs_atomic_close(&ctx, f, tmp, o->report, true);
-}
-
 static int run_job(Options *o)
 {
     double t0 = interp_now();
@@ -658,13 +491,13 @@ static int run_job(Options *o)
     else if (o->script)
         rc = run_file(I, o);
     else if (o->repl || isatty(0))
-        rc = repl(I, o);
+        rc = cli_repl(I, o);
     else {
         o->script = "-";
         rc = run_file(I, o);
     }
     if (o->report)
-        write_report(o, I, rc, interp_now() - t0);
+        cli_write_report(o, I, rc, interp_now() - t0);
     interp_free(I);
     return rc;
 }
