@@ -39,6 +39,8 @@ find_package(Freetype REQUIRED)
 find_package(BISON 3.6 REQUIRED)
 find_package(FLEX 2.6 REQUIRED)
 find_package(Threads REQUIRED)
+find_path(DEFLATE_INCLUDE_DIR libdeflate.h REQUIRED)
+find_library(DEFLATE_LIBRARY deflate REQUIRED)
 find_library(EDIT_LIBRARY edit)
 find_path(EDIT_INCLUDE_DIR editline/readline.h)
 
@@ -49,6 +51,8 @@ target_include_directories(gfx_runtime PUBLIC ${CMAKE_SOURCE_DIR}/runtime)
 target_compile_options(gfx_runtime PRIVATE ${GFX_WARN})
 target_link_libraries(gfx_runtime PUBLIC PNG::PNG ZLIB::ZLIB GIF::GIF JPEG::JPEG
                       Freetype::Freetype m)
+target_include_directories(gfx_runtime PRIVATE ${DEFLATE_INCLUDE_DIR})
+target_link_libraries(gfx_runtime PUBLIC ${DEFLATE_LIBRARY})
 target_compile_definitions(gfx_runtime PRIVATE
   GFX_DEFAULT_FONT_DIR="/usr/share/fonts/truetype/dejavu")
 

@@ -35,6 +35,7 @@ need_pkgs() {
 need_pkgs \
     cmake cmake  make make  gcc gcc  flex flex  bison bison  pkg-config pkg-config \
     libpng-dev /usr/include/png.h  zlib1g-dev /usr/include/zlib.h \
+    libdeflate-dev /usr/include/libdeflate.h \
     libgif-dev /usr/include/gif_lib.h  libjpeg-dev /usr/include/jpeglib.h \
     libfreetype-dev /usr/include/freetype2/ft2build.h \
     libedit-dev /usr/include/editline/readline.h \

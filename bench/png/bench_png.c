@@ -104,7 +104,7 @@ static void run_optipng(const char *in, const char *out, Row *r)
 
 static void run_ours(RsCtx *ctx, const char *in, const char *out, int effort, Row *r)
 {
-    PngOptOpts o = {effort};
+    PngOptOpts o = {.effort = effort};
     double t0 = now();
     RsImage *im = img_load_file(ctx, in, NULL);
     int rc = im ? png_opt_save(ctx, out, im, &o, &r->info) : RS_ERR;

@@ -56,7 +56,7 @@ typedef struct Side {
 
 static void run_ours(RsCtx *ctx, const char *in, const char *out, int effort, Side *s)
 {
-    PngOptOpts o = {effort};
+    PngOptOpts o = {.effort = effort};
     double t0 = now();
     RsImage *im = img_load_file(ctx, in, NULL);
     int rc = im ? png_opt_save_colors(ctx, out, im, 256, quantize_cb, NULL, &o, NULL) : RS_ERR;

@@ -202,12 +202,13 @@ static const char *extension(const char *path)
 /* Write the composite of the document to path (already resolved). */
 int bi_save_png(Interp *I, const char *path)
 {
-    RsImage *im = img_doc_composite(&I->rs, interp_doc(I));
-    if (!im)
+    const RsImage *view = img_doc_composite_view(interp_doc(I));
+    RsImage *im = view ? NULL : img_doc_composite(&I->rs, interp_doc(I));
+    if (!view && !im)
         interp_rs_fail(I, RS_ERR);
     /* the same writer and effort as a plain save("x.png") (bi_io.c) */
     PngOptOpts po = {0};
-    int rc = png_opt_save(&I->rs, path, im, &po, NULL);
+    int rc = png_opt_save(&I->rs, path, view ? view : im, &po, NULL);
     rs_image_free(&I->rs, im);
     return rc;
 }
@@ -224,6 +225,8 @@ static Value bi_save(Interp *I, BiArgs *a)
     if (!png && !gif)
         bi_arg_error(I, a, 0, "cannot save '%s': unsupported file type '%s' (use .png or .gif)",
                      path, ext[0] ? ext : "(none)");
+    if (gif && a->given[8])
+        bi_arg_error(I, a, 8, "compression: is for PNG files; '%s' is a GIF", path);
     char full[4096];
     bi_path_out(I, path, full, sizeof full);
     if (png)
@@ -246,10 +249,11 @@ const Builtin bi_canvas_table[] = {
     {"getmaxy", bi_getmaxy, "", "The largest y coordinate (height - 1)."},
     {"save", bi_save,
      "path:str, colors:int?, dither:any?, optimize:bool=false, max_kb:num?, layer:str?, "
-     "loop:bool|int?, delay:num?",
+     "loop:bool|int?, delay:num?, compression:int?",
      "Write a PNG (the composite, or one layer; colors: N quantizes, optimize: true finds the "
-     "smallest lossless file, max_kb: the best quality that fits) or a GIF (the timeline's "
-     "frames, loop: true forever or a count). Relative paths go to the output directory."},
+     "smallest lossless file, max_kb: the best quality that fits, compression: 0 (none) to 9 "
+     "(smallest), default 6) or a GIF (the timeline's frames, loop: true forever or a count). "
+     "Relative paths go to the output directory."},
     {NULL, NULL, NULL, NULL},
 };
 

@@ -5,6 +5,7 @@
 #include "png_io.h"
 
 #include <stdint.h>
+#include <errno.h>
 #include <string.h>
 #include <zlib.h>
 
@@ -62,10 +63,12 @@ static int color_find(Stats *s, uint32_t c, bool insert)
 }
 
 /* Pass over the pixels: opacity, grayness, depth, colours, the key. */
-static void stats_scan(Stats *s, const RsImage *im, bool *one_key)
+static int stats_scan(RsCtx *ctx, Stats *s, const RsImage *im, bool *one_key)
 {
     bool have_key = false;
     for (int y = 0; y < im->h; y++) {
+        if (rs_tick(ctx, (uint64_t)im->w) != RS_OK)
+            return RS_STOP;
         const uint8_t *p = rs_px(im, 0, y);
         for (int x = 0; x < im->w; x++, p += 4) {
             if (p[3] != 255)
@@ -89,26 +92,29 @@ static void stats_scan(Stats *s, const RsImage *im, bool *one_key)
             }
         }
     }
+    return RS_OK;
 }
 
-static void stats_build(Stats *s, const RsImage *im)
+static int stats_build(RsCtx *ctx, Stats *s, const RsImage *im)
 {
     memset(s, 0, sizeof *s);
     memset(s->hidx, 0xFF, sizeof s->hidx);
     s->opaque = s->gray = true;
     s->gray_depth = 1;
     bool one_key = true;
-    stats_scan(s, im, &one_key);
+    if (stats_scan(ctx, s, im, &one_key) != RS_OK)
+        return RS_STOP;
     s->keyable = false;
     if (s->opaque || !one_key)
-        return;
+        return RS_OK;
     for (int y = 0; y < im->h; y++) {
         const uint8_t *p = rs_px(im, 0, y);
         for (int x = 0; x < im->w; x++, p += 4)
             if (p[3] == 255 && memcmp(p, s->key, 3) == 0)
-                return;
+                return RS_OK;
     }
     s->keyable = true;
+    return RS_OK;
 }
 
 /* {====== Candidate encodings (unfiltered scanlines) ======} */
@@ -118,11 +124,13 @@ typedef struct Raw {
     int w, h;
     size_t rowbytes;      /* bytes per scanline, without the filter byte */
     int bpp;              /* filter distance in bytes, >= 1 */
-    uint8_t *rows;        /* h * rowbytes, owned */
+    uint8_t *rows;        /* h * rowbytes, owned; NULL when the rows are streamed */
     int npal;             /* PLTE entries, 0 if none */
     uint8_t plte[768];
     int ntrns;            /* tRNS payload bytes, 0 if none */
     uint8_t trns[256];
+    int scale;            /* gray: 255 / (2^depth - 1) */
+    int16_t inv[256];     /* palette: the index of each stats colour */
 } Raw;
 
 static void raw_free(RsCtx *ctx, Raw *r)
@@ -142,8 +150,8 @@ static size_t raw_overhead(const Raw *r)
     return n;
 }
 
-/* Allocate rows for a colour type and depth. */
-static int raw_alloc(RsCtx *ctx, Raw *r, const RsImage *im, int ctype, int depth)
+/* The shape of an encoding: colour type, depth, row size. */
+static void raw_shape(Raw *r, const RsImage *im, int ctype, int depth)
 {
     static const int chans[7] = {1, 0, 3, 1, 2, 0, 4};
     memset(r, 0, sizeof *r);
@@ -154,11 +162,6 @@ static int raw_alloc(RsCtx *ctx, Raw *r, const RsImage *im, int ctype, int depth
     int bits = chans[ctype] * depth;
     r->rowbytes = ((size_t)im->w * (size_t)bits + 7) / 8;
     r->bpp = bits >= 8 ? bits / 8 : 1;
-    size_t n;
-    if (!rs_mul2(r->rowbytes, (size_t)im->h, &n))
-        return rs_fail(ctx, "out of memory");
-    r->rows = rs_calloc(ctx, n, 1);
-    return r->rows ? RS_OK : RS_ERR;
 }
 
 /* Store sample v (already scaled to depth bits) at pixel x of a packed row. */
@@ -172,36 +175,67 @@ static void put_sample(uint8_t *row, int x, int depth, int v)
     row[bit / 8] |= (uint8_t)(v << (8 - depth - bit % 8));
 }
 
+/* One row of pixels p (RGBA) in encoding r, into o. */
+static void pack_row(const Raw *r, Stats *s, const uint8_t *p, uint8_t *o)
+{
+    int w = r->w;
+    if (r->depth < 8)
+        memset(o, 0, r->rowbytes);
+    switch (r->ctype) {
+    case 3:
+        for (int x = 0; x < w; x++, p += 4)
+            put_sample(o, x, r->depth, r->inv[color_find(s, pack(p), false)]);
+        break;
+    case 0:
+        for (int x = 0; x < w; x++, p += 4)
+            put_sample(o, x, r->depth, p[0] / r->scale);
+        break;
+    case 4:
+        for (int x = 0; x < w; x++, p += 4, o += 2)
+            o[0] = p[0], o[1] = p[3];
+        break;
+    case 2:
+        for (int x = 0; x < w; x++, p += 4, o += 3)
+            o[0] = p[0], o[1] = p[1], o[2] = p[2];
+        break;
+    default:
+        memcpy(o, p, (size_t)w * 4);
+        break;
+    }
+}
+
+/* Pack every row into r->rows. */
+static int raw_fill(RsCtx *ctx, Raw *r, const RsImage *im, Stats *s)
+{
+    size_t n;
+    if (!rs_mul2(r->rowbytes, (size_t)im->h, &n))
+        return rs_fail(ctx, "out of memory");
+    r->rows = rs_malloc(ctx, n);
+    if (!r->rows)
+        return RS_ERR;
+    for (int y = 0; y < im->h; y++) {
+        if (rs_tick(ctx, (uint64_t)im->w) != RS_OK)
+            return RS_STOP;
+        pack_row(r, s, rs_px(im, 0, y), r->rows + (size_t)y * r->rowbytes);
+    }
+    return RS_OK;
+}
+
 /* Gray (ctype 0, depth d, optional key) or 8-bit GA / RGB / RGBA. */
-static int raw_direct(RsCtx *ctx, Raw *r, const RsImage *im, const Stats *s)
+static void raw_direct(Raw *r, const RsImage *im, const Stats *s)
 {
     int ctype = s->gray ? (s->opaque || s->keyable ? 0 : 4) : (s->opaque || s->keyable ? 2 : 6);
     int depth = ctype == 0 ? s->gray_depth : 8;
-    if (raw_alloc(ctx, r, im, ctype, depth) != RS_OK)
-        return RS_ERR;
-    int scale = 255 / ((1 << depth) - 1);
-    static const int nch[7] = {1, 0, 3, 1, 2, 0, 4};
-    for (int y = 0; y < im->h; y++) {
-        const uint8_t *p = rs_px(im, 0, y);
-        uint8_t *o = r->rows + (size_t)y * r->rowbytes;
-        for (int x = 0; x < im->w; x++, p += 4) {
-            if (ctype == 0)
-                put_sample(o, x, depth, p[0] / scale);
-            else if (ctype == 4)
-                o[2 * x] = p[0], o[2 * x + 1] = p[3];
-            else
-                memcpy(o + (size_t)x * (size_t)nch[ctype], p, (size_t)nch[ctype]);
-        }
-    }
+    raw_shape(r, im, ctype, depth);
+    r->scale = 255 / ((1 << depth) - 1);
     if (!s->opaque && s->keyable) {
         int nk = ctype == 0 ? 1 : 3;
         for (int c = 0; c < nk; c++) {
             r->trns[2 * c] = 0;
-            r->trns[2 * c + 1] = (uint8_t)(s->key[c] / scale);
+            r->trns[2 * c + 1] = (uint8_t)(s->key[c] / r->scale);
         }
         r->ntrns = 2 * nk;
     }
-    return RS_OK;
 }
 
 static int pal_depth(int n)
@@ -299,18 +333,15 @@ static void ord_perm(const Stats *s, int ord, const int *rank, int *perm)
 }
 
 /* Palette encoding under an ordering. */
-static int raw_palette(RsCtx *ctx, Raw *r, const RsImage *im, Stats *s, int ord,
-                       const int *rank)
+static void raw_palette(Raw *r, const RsImage *im, const Stats *s, int ord, const int *rank)
 {
-    int depth = pal_depth(s->ncolors);
-    if (raw_alloc(ctx, r, im, 3, depth) != RS_OK)
-        return RS_ERR;
-    int perm[256], inv[256];
+    raw_shape(r, im, 3, pal_depth(s->ncolors));
+    int perm[256];
     ord_perm(s, ord, rank, perm);
     r->npal = s->ncolors;
     for (int j = 0; j < s->ncolors; j++) {
         uint32_t c = s->color[perm[j]];
-        inv[perm[j]] = j;
+        r->inv[perm[j]] = (int16_t)j;
         r->plte[3 * j] = (uint8_t)c;
         r->plte[3 * j + 1] = (uint8_t)(c >> 8);
         r->plte[3 * j + 2] = (uint8_t)(c >> 16);
@@ -319,20 +350,13 @@ static int raw_palette(RsCtx *ctx, Raw *r, const RsImage *im, Stats *s, int ord,
             r->ntrns = j + 1;
         }
     }
-    for (int y = 0; y < im->h; y++) {
-        const uint8_t *p = rs_px(im, 0, y);
-        uint8_t *o = r->rows + (size_t)y * r->rowbytes;
-        for (int x = 0; x < im->w; x++, p += 4)
-            put_sample(o, x, depth, inv[color_find(s, pack(p), false)]);
-    }
-    return RS_OK;
 }
 
 /* {====== Filtering ======} */
 
 enum { F_MSAD = 5, F_ENTROPY = 6, F_COUNT = 7 };
 
-static uint8_t paeth(int a, int b, int c)
+static inline uint8_t paeth(int a, int b, int c)
 {
     int p = a + b - c;
     int pa = p > a ? p - a : a - p, pb = p > b ? p - b : b - p, pc = p > c ? p - c : c - p;
@@ -343,11 +367,32 @@ static uint8_t paeth(int a, int b, int c)
 static void filter_row(int f, const uint8_t *cur, const uint8_t *prev, size_t n, int bpp,
                        uint8_t *out)
 {
-    size_t b = (size_t)bpp;
-    for (size_t i = 0; i < n; i++) {
-        int a = i >= b ? cur[i - b] : 0, up = prev[i], c = i >= b ? prev[i - b] : 0;
-        int pred = f == 1 ? a : f == 2 ? up : f == 3 ? (a + up) / 2 : f == 4 ? paeth(a, up, c) : 0;
-        out[i] = (uint8_t)(cur[i] - pred);
+    size_t b = (size_t)bpp < n ? (size_t)bpp : n, i;
+    switch (f) {
+    case 0:
+        memcpy(out, cur, n);
+        break;
+    case 1:
+        memcpy(out, cur, b);
+        for (i = b; i < n; i++)
+            out[i] = (uint8_t)(cur[i] - cur[i - b]);
+        break;
+    case 2:
+        for (i = 0; i < n; i++)
+            out[i] = (uint8_t)(cur[i] - prev[i]);
+        break;
+    case 3:
+        for (i = 0; i < b; i++)
+            out[i] = (uint8_t)(cur[i] - prev[i] / 2);
+        for (; i < n; i++)
+            out[i] = (uint8_t)(cur[i] - (cur[i - b] + prev[i]) / 2);
+        break;
+    default:
+        for (i = 0; i < b; i++)
+            out[i] = (uint8_t)(cur[i] - prev[i]);
+        for (; i < n; i++)
+            out[i] = (uint8_t)(cur[i] - paeth(cur[i - b], prev[i], prev[i - b]));
+        break;
     }
 }
 
@@ -379,52 +424,96 @@ static uint64_t log2_fix(uint32_t x)
     return r;
 }
 
-/* Shannon cost of a row: n log n - sum c log c (in 16.16 bits); lower wins. */
-static uint64_t score_entropy(const uint8_t *d, size_t n)
+/* Per-row filter choice. The entropy heuristic's cost of a row is its
+ * Shannon cost n log n - sum c log c (16.16 bits; lower wins); clog[c] =
+ * c log c for every count a row can have. tmp holds 5 filtered rows. */
+typedef struct Chooser {
+    size_t n;        /* bytes per row */
+    int bpp;
+    uint64_t *clog;  /* n + 1 entries */
+    uint64_t nlogn;
+    uint8_t *tmp;    /* 5 * n */
+} Chooser;
+
+static int chooser_init(RsCtx *ctx, Chooser *c, size_t n, int bpp)
+{
+    c->n = n;
+    c->bpp = bpp;
+    c->clog = rs_malloc(ctx, (n + 1) * sizeof *c->clog);
+    c->tmp = rs_malloc(ctx, 5 * n);
+    if (!c->clog || !c->tmp)
+        return RS_ERR;
+    c->clog[0] = 0;
+    for (size_t k = 1; k <= n; k++)
+        c->clog[k] = (uint64_t)k * log2_fix((uint32_t)k);
+    c->nlogn = c->clog[n];
+    return RS_OK;
+}
+
+static void chooser_free(RsCtx *ctx, Chooser *c)
+{
+    rs_free(ctx, c->clog);
+    rs_free(ctx, c->tmp);
+}
+
+static uint64_t score_entropy(const Chooser *c, const uint8_t *d)
 {
     uint32_t hist[256] = {0};
-    for (size_t i = 0; i < n; i++)
+    for (size_t i = 0; i < c->n; i++)
         hist[d[i]]++;
     uint64_t s = 0;
     for (int v = 0; v < 256; v++)
-        if (hist[v] > 1)
-            s += hist[v] * log2_fix(hist[v]);
-    return (uint64_t)n * log2_fix((uint32_t)n) - s;
+        s += c->clog[hist[v]];
+    return c->nlogn - s;
+}
+
+/* Filter row cur under strategy st (0..4 fixed, F_MSAD, F_ENTROPY); the
+ * result goes to out[1..n] with its type in out[0]. Returns the type. */
+static int choose_row(const Chooser *c, int st, const uint8_t *cur, const uint8_t *prev,
+                      uint8_t *out)
+{
+    size_t n = c->n;
+    int best = st < 5 ? st : 0;
+    if (st < 5) {
+        filter_row(best, cur, prev, n, c->bpp, out + 1);
+    } else {
+        uint64_t bs = UINT64_MAX;
+        for (int f = 0; f < 5; f++) {
+            uint8_t *t = c->tmp + (size_t)f * n;
+            filter_row(f, cur, prev, n, c->bpp, t);
+            uint64_t sc = st == F_MSAD ? score_msad(t, n) : score_entropy(c, t);
+            if (sc < bs)
+                bs = sc, best = f;
+        }
+        memcpy(out + 1, c->tmp + (size_t)best * n, n);
+    }
+    out[0] = (uint8_t)best;
+    return best;
 }
 
 /* Build the filtered stream (filter byte + row) under strategy st, and the
- * per-row types. tmp holds 5 rows; zero is one zero row. */
-static void filter_image(const Raw *r, int st, uint8_t *out, uint8_t *types, uint8_t *tmp,
-                         const uint8_t *zero)
+ * per-row types. zero is one zero row. */
+static int filter_image(RsCtx *ctx, const Raw *r, int st, uint8_t *out, uint8_t *types,
+                        const Chooser *c, const uint8_t *zero)
 {
     size_t n = r->rowbytes;
     for (int y = 0; y < r->h; y++) {
+        if (rs_tick(ctx, n) != RS_OK)
+            return RS_STOP;
         const uint8_t *cur = r->rows + (size_t)y * n, *prev = y ? cur - n : zero;
-        uint8_t *o = out + (size_t)y * (n + 1);
-        int best = st < 5 ? st : 0;
-        if (st >= 5) {
-            uint64_t bs = UINT64_MAX;
-            for (int f = 0; f < 5; f++) {
-                filter_row(f, cur, prev, n, r->bpp, tmp + (size_t)f * n);
-                uint64_t sc = st == F_MSAD ? score_msad(tmp + (size_t)f * n, n)
-                                           : score_entropy(tmp + (size_t)f * n, n);
-                if (sc < bs)
-                    bs = sc, best = f;
-            }
-            memcpy(o + 1, tmp + (size_t)best * n, n);
-        } else {
-            filter_row(best, cur, prev, n, r->bpp, o + 1);
-        }
-        o[0] = (uint8_t)best;
-        types[y] = (uint8_t)best;
+        types[y] = (uint8_t)choose_row(c, st, cur, prev, out + (size_t)y * (n + 1));
     }
+    return RS_OK;
 }
 
 /* {====== zlib ======} */
 
 typedef struct Zcfg {
-    int level, mem, strat;
+    int level, mem, strat; /* strat PNG_ZSTRAT_LIBDEFLATE: libdeflate at level */
 } Zcfg;
+
+/* Bytes of input per deflate() call: a limit stops a trial between calls. */
+#define Z_PIECE ((size_t)1 << 18)
 
 static voidpf z_alloc(voidpf op, uInt items, uInt size)
 {
@@ -436,35 +525,90 @@ static void z_free(voidpf op, voidpf p)
     rs_free(op, p);
 }
 
-/* Deflate in[0..n) into out[0..cap). Returns the size, 0 if it does not fit
- * in cap (the trial is abandoned early), or SIZE_MAX when out of memory. */
-static size_t z_run(RsCtx *ctx, const uint8_t *in, size_t n, Zcfg c, uint8_t *out, size_t cap)
+/* A bounded memory sink for PngZ: full means the output passed cap. */
+typedef struct MemCap {
+    uint8_t *out;
+    size_t n, cap;
+    bool full;
+} MemCap;
+
+static int memcap_put(void *ud, const uint8_t *d, size_t n)
 {
+    MemCap *m = ud;
+    if (n > m->cap - m->n) {
+        m->full = true;
+        return RS_ERR;
+    }
+    memcpy(m->out + m->n, d, n);
+    m->n += n;
+    return RS_OK;
+}
+
+/* The libdeflate trial: PngZ at level 9 (libdeflate's near-optimal parser). */
+static int ld_run(RsCtx *ctx, const uint8_t *in, size_t n, uint8_t *out, size_t cap,
+                  size_t *size)
+{
+    MemCap m = {out, 0, cap, false};
+    PngZ *z = png_z_new(ctx, 9, false, memcap_put, &m);
+    if (!z)
+        return RS_ERR;
+    int rc = png_z_put(z, in, n);
+    if (rc == RS_OK)
+        rc = png_z_finish(z);
+    png_z_free(z);
+    if (m.full)
+        return RS_OK;
+    if (rc == RS_OK)
+        *size = m.n;
+    return rc;
+}
+
+/* Deflate in[0..n) into out[0..cap): *size gets the size, or 0 if it does
+ * not fit in cap (the trial is abandoned early). RS_OK, RS_ERR or RS_STOP. */
+static int z_run(RsCtx *ctx, const uint8_t *in, size_t n, Zcfg c, uint8_t *out, size_t cap,
+                 size_t *size)
+{
+    *size = 0;
+    if (c.strat == PNG_ZSTRAT_LIBDEFLATE)
+        return ld_run(ctx, in, n, out, cap, size);
     z_stream z;
     memset(&z, 0, sizeof z);
     z.zalloc = z_alloc;
     z.zfree = z_free;
     z.opaque = ctx;
     if (deflateInit2(&z, c.level, Z_DEFLATED, 15, c.mem, c.strat) != Z_OK)
-        return SIZE_MAX;
-    size_t done = 0;
-    int rc = Z_OK;
-    z.next_in = (Bytef *)in;
+        return rs_fail(ctx, "out of memory");
+    int res = RS_OK;
+    size_t pos = 0;
     z.next_out = out;
-    while (rc == Z_OK) {
-        size_t in_chunk = n - (size_t)(z.next_in - in);
-        z.avail_in = (uInt)(in_chunk > (1u << 30) ? (1u << 30) : in_chunk);
-        size_t room = cap - (size_t)(z.next_out - out);
-        z.avail_out = (uInt)(room > (1u << 30) ? (1u << 30) : room);
-        if (z.avail_out == 0)
+    while (res == RS_OK) {
+        size_t k = n - pos < Z_PIECE ? n - pos : Z_PIECE;
+        if (rs_tick(ctx, k) != RS_OK) {
+            res = RS_STOP;
             break;
-        bool last = z.avail_in == in_chunk;
-        rc = deflate(&z, last ? Z_FINISH : Z_NO_FLUSH);
+        }
+        z.next_in = (Bytef *)in + pos;
+        z.avail_in = (uInt)k;
+        pos += k;
+        int flush = pos == n ? Z_FINISH : Z_NO_FLUSH, zr = Z_OK;
+        do {
+            size_t room = cap - (size_t)(z.next_out - out);
+            if (room == 0)
+                break;
+            z.avail_out = (uInt)(room > (1u << 30) ? (1u << 30) : room);
+            zr = deflate(&z, flush);
+        } while (zr == Z_OK && (z.avail_in > 0 || flush == Z_FINISH));
+        if (cap == (size_t)(z.next_out - out) && zr != Z_STREAM_END)
+            break; /* did not fit */
+        if (zr == Z_STREAM_END) {
+            *size = (size_t)(z.next_out - out);
+            break;
+        }
+        if (zr != Z_OK)
+            res = rs_fail(ctx, "PNG encoding failed (zlib)");
     }
-    if (rc == Z_STREAM_END)
-        done = (size_t)(z.next_out - out);
     deflateEnd(&z);
-    return done;
+    return res;
 }
 
 /* {====== The search ======} */
@@ -482,7 +626,9 @@ typedef struct Search {
     int nraws;
     uint8_t *filt;        /* filtered stream of the current (raw, filter) */
     uint8_t *types[F_COUNT]; /* per-row filter types of each strategy (dedup) */
-    uint8_t *tmp, *zero;  /* 5 rows of scratch; one zero row */
+    Chooser ch;           /* row filtering for raw ch_raw */
+    int ch_raw;
+    uint8_t *zero;        /* one zero row */
     uint8_t *zbest, *zwork; /* best IDAT payload; trial output */
     size_t zcap;
     size_t best;          /* best file size so far, SIZE_MAX none */
@@ -539,14 +685,11 @@ static int trial(Search *s, int ri, int filter, Zcfg cfg, bool ranking)
     size_t cap = trial_cap(s, r, ranking);
     if (cap == 0)
         return RS_OK;
-    if (rs_tick(s->ctx, len) != RS_OK)
-        return RS_STOP;
     s->trials++;
-    size_t z = z_run(s->ctx, s->filt, len, cfg, s->zwork, cap);
-    if (z == SIZE_MAX)
-        return rs_fail(s->ctx, "out of memory");
-    if (z == 0)
-        return RS_OK;
+    size_t z;
+    int rc = z_run(s->ctx, s->filt, len, cfg, s->zwork, cap, &z);
+    if (rc != RS_OK || z == 0)
+        return rc;
     size_t total = raw_overhead(r) + z;
     if (ranking)
         top_add(s, total, ri, filter);
@@ -567,7 +710,17 @@ static int trial(Search *s, int ri, int filter, Zcfg cfg, bool ranking)
  * gave the same per-row choice (nothing new to try). */
 static int prepare(Search *s, int ri, int f, bool dedup)
 {
-    filter_image(&s->raws[ri], f, s->filt, s->types[f], s->tmp, s->zero);
+    const Raw *r = &s->raws[ri];
+    if (s->ch_raw != ri) {
+        chooser_free(s->ctx, &s->ch);
+        s->ch_raw = -1;
+        if (chooser_init(s->ctx, &s->ch, r->rowbytes, r->bpp) != RS_OK)
+            return RS_ERR;
+        s->ch_raw = ri;
+    }
+    int rc = filter_image(s->ctx, r, f, s->filt, s->types[f], &s->ch, s->zero);
+    if (rc != RS_OK)
+        return rc;
     if (!dedup)
         return 1;
     for (int g = 0; g < f; g++)
@@ -576,14 +729,17 @@ static int prepare(Search *s, int ri, int f, bool dedup)
     return 1;
 }
 
-/* Which filter strategies an effort level tries on raw r. */
-static int filters_for(int effort, const Raw *r, int *list)
+/* The one filter strategy of the quick encoding: per-row minimum entropy
+ * for 8-bit samples, none for palette indices and packed gray. */
+static int quick_filter(const Raw *r)
+{
+    return r->ctype == 3 || r->depth < 8 ? 0 : F_ENTROPY;
+}
+
+/* Which filter strategies an effort level (1..3) tries. */
+static int filters_for(int effort, int *list)
 {
     int n = 0;
-    if (effort == 0) {
-        list[n++] = r->ctype == 3 || r->depth < 8 ? 0 : F_ENTROPY;
-        return n;
-    }
     list[n++] = 0;
     if (effort >= 2)
         for (int f = 1; f <= 4; f++)
@@ -593,20 +749,20 @@ static int filters_for(int effort, const Raw *r, int *list)
     return n;
 }
 
-/* Stage 1: every raw x filter strategy at level 9, memLevel 9 (effort 0:
- * Z_FILTERED for filtered 8-bit data, which suits photos). */
+/* Stage 1: every raw x filter strategy at zlib level 9, memLevel 9. */
 static int stage1(Search *s, int effort)
 {
     for (int ri = 0; ri < s->nraws; ri++) {
-        const Raw *r = &s->raws[ri];
-        Zcfg c9 = {9, 9, effort == 0 && r->ctype != 3 && r->depth == 8 ? Z_FILTERED
-                                                                        : Z_DEFAULT_STRATEGY};
-        int list[F_COUNT], nf = filters_for(effort, &s->raws[ri], list);
+        Zcfg c9 = {9, 9, Z_DEFAULT_STRATEGY};
+        int list[F_COUNT], nf = filters_for(effort, list);
         for (int i = 0; i < F_COUNT; i++)
             if (s->types[i])
                 memset(s->types[i], 0xFF, (size_t)s->raws[ri].h);
         for (int i = 0; i < nf; i++) {
-            if (!prepare(s, ri, list[i], true))
+            int p = prepare(s, ri, list[i], true);
+            if (p < 0)
+                return p;
+            if (p == 0)
                 continue;
             int rc = trial(s, ri, list[i], c9, true);
             if (rc != RS_OK)
@@ -620,6 +776,7 @@ static int stage1(Search *s, int effort)
 static int zcfgs_for(int effort, Zcfg *list)
 {
     int n = 0;
+    list[n++] = (Zcfg){12, 0, PNG_ZSTRAT_LIBDEFLATE};
     if (effort == 1) {
         list[n++] = (Zcfg){9, 9, Z_FILTERED};
     } else if (effort == 2) {
@@ -647,7 +804,9 @@ static int stage2(Search *s, int effort)
     int ntop = s->ntop;
     memcpy(top, s->top, sizeof top);
     for (int t = 0; t < ntop && nc > 0; t++) {
-        prepare(s, top[t].raw, top[t].filter, false);
+        int p = prepare(s, top[t].raw, top[t].filter, false);
+        if (p < 0)
+            return p;
         for (int i = 0; i < nc; i++) {
             int rc = trial(s, top[t].raw, top[t].filter, list[i], false);
             if (rc != RS_OK)
@@ -738,13 +897,13 @@ static int search_alloc(Search *s)
     /* zlib's bound for any level/memLevel/strategy: stored-block expansion */
     s->zcap = maxlen + (maxlen + 7) / 8 + (maxlen + 63) / 64 + 64;
     s->filt = rs_malloc(s->ctx, maxlen);
-    s->tmp = rs_malloc(s->ctx, 5 * maxrow);
+    s->ch_raw = -1;
     s->zero = rs_calloc(s->ctx, maxrow, 1);
     s->zbest = rs_malloc(s->ctx, s->zcap);
     s->zwork = rs_malloc(s->ctx, s->zcap);
     for (int f = 0; f < F_COUNT; f++)
         s->types[f] = rs_malloc(s->ctx, (size_t)maxh);
-    bool ok = s->filt && s->tmp && s->zero && s->zbest && s->zwork;
+    bool ok = s->filt && s->zero && s->zbest && s->zwork;
     for (int f = 0; f < F_COUNT; f++)
         ok = ok && s->types[f];
     return ok ? RS_OK : RS_ERR;
@@ -753,7 +912,7 @@ static int search_alloc(Search *s)
 static void search_free(Search *s)
 {
     rs_free(s->ctx, s->filt);
-    rs_free(s->ctx, s->tmp);
+    chooser_free(s->ctx, &s->ch);
     rs_free(s->ctx, s->zero);
     rs_free(s->ctx, s->zbest);
     rs_free(s->ctx, s->zwork);
@@ -798,51 +957,205 @@ static int direct_bits(const Stats *st)
     return st->opaque || st->keyable ? 24 : 32;
 }
 
-/* Which candidates to build. Effort 0 builds one: the palette when it has
- * fewer bits per pixel, else the direct encoding. Higher efforts build both
- * (a palette for gray content only when it is narrower, except at 3) and
- * more palette orders. With rank (indexed input) only palettes and, for
- * opaque or keyable gray content, gray. Returns the count, or -1 out of
- * memory. */
+/* Which candidates the search (effort 1..3) builds: the palette when the
+ * colours fit (for gray content only when it is narrower, except at 3) and
+ * the direct encoding, with more palette orders from effort 2. With rank
+ * (indexed input) only palettes and, for opaque or keyable gray content,
+ * gray. Returns the count, or -1 out of memory. */
 static int plan_raws(RsCtx *ctx, Raw *raws, const RsImage *im, Stats *st, int effort,
                      const int *rank)
 {
     bool pal = st->ncolors <= 256;
     bool narrower = pal && pal_depth(st->ncolors) < direct_bits(st);
-    bool want_pal = pal && (effort == 0 ? narrower : narrower || !st->gray || effort >= 3);
-    bool want_direct = effort > 0 || !want_pal;
+    bool want_pal = pal && (narrower || !st->gray || effort >= 3);
+    bool want_direct = true;
     if (rank) { /* indexed input stays a palette image, or gray (an implicit palette) */
         want_pal = true;
-        want_direct = st->gray && (st->opaque || st->keyable) && (effort > 0 || !narrower);
+        want_direct = st->gray && (st->opaque || st->keyable);
     }
     int n = 0;
-    if (!want_pal)
-        return raw_direct(ctx, &raws[0], im, st) == RS_OK ? 1 : -1;
-    int ords[5], no = 0;
-    ords[no++] = rank ? ORD_GIVEN : ORD_FREQ;
-    if (effort >= 2) {
-        if (rank)
-            ords[no++] = ORD_FREQ;
-        ords[no++] = ORD_FIRST;
-        ords[no++] = ORD_LUMA;
-        ords[no++] = ORD_CHAIN;
-    }
-    for (int i = 0; i < no; i++) {
-        if (raw_palette(ctx, &raws[n], im, st, ords[i], rank) != RS_OK)
-            return -1;
-        n++;
+    if (want_pal) {
+        int ords[5], no = 0;
+        ords[no++] = rank ? ORD_GIVEN : ORD_FREQ;
+        if (effort >= 2) {
+            if (rank)
+                ords[no++] = ORD_FREQ;
+            ords[no++] = ORD_FIRST;
+            ords[no++] = ORD_LUMA;
+            ords[no++] = ORD_CHAIN;
+        }
+        for (int i = 0; i < no; i++) {
+            raw_palette(&raws[n], im, st, ords[i], rank);
+            if (raw_fill(ctx, &raws[n++], im, st) != RS_OK)
+                return -1;
+        }
     }
     /* the direct encoding last: the palettes usually win, and their sizes
      * let its trials stop early */
-    if (want_direct && raw_direct(ctx, &raws[n++], im, st) != RS_OK)
-        return -1;
+    if (want_direct) {
+        raw_direct(&raws[n], im, st);
+        if (raw_fill(ctx, &raws[n++], im, st) != RS_OK)
+            return -1;
+    }
     return n;
 }
 
+/* The one encoding of the quick path: the palette when it has fewer bits
+ * per pixel than the direct encoding, else the direct one; indexed input
+ * stays a palette unless a gray depth holds it as compactly. */
+static void quick_plan(Raw *r, const RsImage *im, const Stats *st, const int *rank)
+{
+    bool pal = st->ncolors <= 256;
+    bool narrower = pal && pal_depth(st->ncolors) < direct_bits(st);
+    bool use_pal = rank ? !(st->gray && (st->opaque || st->keyable) && !narrower) : narrower;
+    if (use_pal)
+        raw_palette(r, im, st, rank ? ORD_GIVEN : ORD_FREQ, rank);
+    else
+        raw_direct(r, im, st);
+}
+
+/* Where the quick encoding goes: a file or a growing buffer; IDAT bytes are
+ * gathered into chunks of IDAT_MAX bytes. */
+#define IDAT_MAX ((size_t)1 << 18)
+
+typedef struct Out {
+    RsCtx *ctx;
+    FILE *f;          /* the file, or NULL: memory */
+    uint8_t *mem;     /* memory output (owned) */
+    size_t n, cap;
+    uint8_t *idat;    /* IDAT_MAX bytes being gathered */
+    size_t nidat;
+} Out;
+
+static int out_put(void *ud, const uint8_t *d, size_t n)
+{
+    Out *o = ud;
+    if (o->f)
+        return fwrite(d, 1, n, o->f) == n ? RS_OK : rs_fail(o->ctx, "%s", strerror(errno));
+    if (rs_grow(o->ctx, (void **)&o->mem, &o->cap, o->n + n, 1) != RS_OK)
+        return RS_ERR;
+    memcpy(o->mem + o->n, d, n);
+    o->n += n;
+    return RS_OK;
+}
+
+static int idat_put(void *ud, const uint8_t *d, size_t n)
+{
+    Out *o = ud;
+    while (n > 0) {
+        size_t k = IDAT_MAX - o->nidat < n ? IDAT_MAX - o->nidat : n;
+        memcpy(o->idat + o->nidat, d, k);
+        o->nidat += k;
+        d += k;
+        n -= k;
+        if (o->nidat == IDAT_MAX) {
+            int rc = png_put_chunk(out_put, o, "IDAT", o->idat, IDAT_MAX);
+            if (rc != RS_OK)
+                return rc;
+            o->nidat = 0;
+        }
+    }
+    return RS_OK;
+}
+
+/* Signature, IHDR, PLTE and tRNS of encoding r. */
+static int put_header(Out *o, const Raw *r)
+{
+    static const uint8_t sig[8] = {0x89, 'P', 'N', 'G', 13, 10, 26, 10};
+    uint8_t ihdr[13];
+    put32(ihdr, (uint32_t)r->w);
+    put32(ihdr + 4, (uint32_t)r->h);
+    ihdr[8] = (uint8_t)r->depth;
+    ihdr[9] = (uint8_t)r->ctype;
+    ihdr[10] = ihdr[11] = ihdr[12] = 0;
+    int rc = out_put(o, sig, 8);
+    if (rc == RS_OK)
+        rc = png_put_chunk(out_put, o, "IHDR", ihdr, 13);
+    if (rc == RS_OK && r->npal)
+        rc = png_put_chunk(out_put, o, "PLTE", r->plte, 3 * (size_t)r->npal);
+    if (rc == RS_OK && r->ntrns)
+        rc = png_put_chunk(out_put, o, "tRNS", r->trns, (size_t)r->ntrns);
+    return rc;
+}
+
+/* Pack, filter and compress the rows one by one into o's IDAT. */
+static int quick_rows(RsCtx *ctx, const RsImage *im, Stats *st, const Raw *r, int level,
+                      Out *o)
+{
+    size_t n = r->rowbytes;
+    Chooser ch = {0};
+    uint8_t *rows = rs_calloc(ctx, 3 * n + 1, 1); /* previous, current, filtered */
+    PngZ *z = rows && chooser_init(ctx, &ch, n, r->bpp) == RS_OK
+                  ? png_z_new(ctx, level, r->ctype == 3 || r->depth < 8, idat_put, o) : NULL;
+    int rc = z ? RS_OK : RS_ERR, f = level == 0 ? 0 : quick_filter(r);
+    uint8_t *prev = rows, *cur = rows + n, *filt = rows + 2 * n;
+    for (int y = 0; rc == RS_OK && y < im->h; y++) {
+        if (rs_tick(ctx, (uint64_t)im->w) != RS_OK) {
+            rc = RS_STOP;
+            break;
+        }
+        pack_row(r, st, rs_px(im, 0, y), cur);
+        choose_row(&ch, f, cur, prev, filt);
+        rc = png_z_put(z, filt, n + 1);
+        uint8_t *t = prev;
+        prev = cur;
+        cur = t;
+    }
+    if (rc == RS_OK)
+        rc = png_z_finish(z);
+    png_z_free(z);
+    chooser_free(ctx, &ch);
+    rs_free(ctx, rows);
+    return rc;
+}
+
+/* The quick encoding of im into o (effort 0): one plan, streamed. */
+static int quick_encode(RsCtx *ctx, const RsImage *im, Stats *st, const int *rank, int level,
+                        Out *o, PngOptInfo *info)
+{
+    Raw r;
+    quick_plan(&r, im, st, rank);
+    o->ctx = ctx;
+    o->idat = rs_malloc(ctx, IDAT_MAX);
+    int rc = o->idat ? put_header(o, &r) : RS_ERR;
+    if (rc == RS_OK)
+        rc = quick_rows(ctx, im, st, &r, level, o);
+    if (rc == RS_OK && o->nidat)
+        rc = png_put_chunk(out_put, o, "IDAT", o->idat, o->nidat);
+    if (rc == RS_OK)
+        rc = png_put_chunk(out_put, o, "IEND", NULL, 0);
+    rs_free(ctx, o->idat);
+    o->idat = NULL;
+    if (rc == RS_OK && info) {
+        *info = (PngOptInfo){r.ctype, r.depth, r.npal, r.ntrns > 0, level == 0 ? 0 : quick_filter(&r),
+                             level, 0, PNG_ZSTRAT_LIBDEFLATE, 1, 0};
+        info->bytes = o->f ? (size_t)ftell(o->f) : o->n;
+    }
+    return rc;
+}
+
+static int level_of(const PngOptOpts *o)
+{
+    int l = o && o->level_set ? o->level : PNG_LEVEL_DEFAULT;
+    return l < 0 ? 0 : l > 9 ? 9 : l;
+}
+
 /* Lossless encoding of im; rank (or NULL) is a preferred palette order. */
-static int encode_image(RsCtx *ctx, const RsImage *im, int effort, const int *rank,
+static int encode_image(RsCtx *ctx, const RsImage *im, const PngOptOpts *opts, const int *rank,
                         Stats *st, uint8_t **out, size_t *n, PngOptInfo *info)
 {
+    int effort = effort_of(opts);
+    if (effort == 0) {
+        Out o = {0};
+        int rc = quick_encode(ctx, im, st, rank, level_of(opts), &o, info);
+        if (rc != RS_OK) {
+            rs_free(ctx, o.mem);
+            return rc;
+        }
+        *out = o.mem;
+        *n = o.n;
+        return RS_OK;
+    }
     Search s;
     Raw raws[6];
     memset(&s, 0, sizeof s);
@@ -850,9 +1163,9 @@ static int encode_image(RsCtx *ctx, const RsImage *im, int effort, const int *ra
     s.ctx = ctx;
     s.raws = raws;
     s.nraws = plan_raws(ctx, raws, im, st, effort, rank);
-    int rc = s.nraws < 0 ? RS_ERR : search_run(&s, effort, out, n, info);
+    int rc = s.nraws < 0 ? (ctx->stopped ? RS_STOP : RS_ERR) : search_run(&s, effort, out, n, info);
     if (s.nraws < 0)
-        s.nraws = 5;
+        s.nraws = 6;
     search_free(&s);
     return rc;
 }
@@ -863,8 +1176,9 @@ int png_opt_encode(RsCtx *ctx, const RsImage *im, const PngOptOpts *opts, uint8_
     Stats *st = rs_malloc(ctx, sizeof *st);
     if (!st)
         return RS_ERR;
-    stats_build(st, im);
-    int rc = encode_image(ctx, im, effort_of(opts), NULL, st, out, n, info);
+    int rc = stats_build(ctx, st, im);
+    if (rc == RS_OK)
+        rc = encode_image(ctx, im, opts, NULL, st, out, n, info);
     rs_free(ctx, st);
     return rc;
 }
@@ -891,9 +1205,33 @@ static int write_fail(RsCtx *ctx, const char *path, int rc)
     return rc;
 }
 
+/* The quick encoding straight into the file: only a few rows in memory. */
+static int quick_save(RsCtx *ctx, const char *path, const RsImage *im, const PngOptOpts *opts,
+                      PngOptInfo *info)
+{
+    Stats *st = rs_malloc(ctx, sizeof *st);
+    if (!st)
+        return write_fail(ctx, path, RS_ERR);
+    int rc = stats_build(ctx, st, im);
+    char *tmp = NULL;
+    Out o = {0};
+    if (rc == RS_OK && !(o.f = rs_atomic_open(ctx, path, &tmp)))
+        rc = RS_ERR;
+    else if (rc == RS_OK)
+        rc = quick_encode(ctx, im, st, NULL, level_of(opts), &o, info);
+    rs_free(ctx, st);
+    if (o.f) {
+        int rc2 = rs_atomic_close(ctx, o.f, tmp, path, rc == RS_OK);
+        rc = rc == RS_OK ? rc2 : rc;
+    }
+    return rc == RS_OK ? rc : write_fail(ctx, path, rc);
+}
+
 int png_opt_save(RsCtx *ctx, const char *path, const RsImage *im, const PngOptOpts *opts,
                  PngOptInfo *info)
 {
+    if (effort_of(opts) == 0)
+        return quick_save(ctx, path, im, opts, info);
     uint8_t *d;
     size_t n;
     int rc = png_opt_encode(ctx, im, opts, &d, &n, info);
@@ -958,9 +1296,10 @@ int png_opt_encode_indexed(RsCtx *ctx, const RsIndexed *ix, const PngOptOpts *op
     int rc = RS_ERR;
     if (st) {
         int rank[256];
-        stats_build(st, im);
+        rc = stats_build(ctx, st, im);
         indexed_rank(ix, st, rank);
-        rc = encode_image(ctx, im, effort_of(opts), rank, st, out, n, info);
+        if (rc == RS_OK)
+            rc = encode_image(ctx, im, opts, rank, st, out, n, info);
     }
     rs_free(ctx, st);
     rs_image_free(ctx, im);
@@ -982,12 +1321,14 @@ int png_opt_save_indexed(RsCtx *ctx, const char *path, const RsIndexed *ix,
 
 /* Quantize to c colours and encode; *d owned by the caller on success. */
 static int quantized(RsCtx *ctx, const RsImage *im, int c, PngQuantizeFn q, void *ud,
-                     int effort, uint8_t **d, size_t *n, PngOptInfo *info)
+                     int effort, const PngOptOpts *opts, uint8_t **d, size_t *n,
+                     PngOptInfo *info)
 {
     RsIndexed *ix = q(ctx, ud, im, c);
     if (!ix)
         return ctx->stopped ? RS_STOP : RS_ERR;
-    PngOptOpts o = {effort};
+    PngOptOpts o = opts ? *opts : (PngOptOpts){0};
+    o.effort = effort;
     int rc = png_opt_encode_indexed(ctx, ix, &o, d, n, info);
     rs_indexed_free(ctx, ix);
     return rc;
@@ -1001,7 +1342,7 @@ int png_opt_save_colors(RsCtx *ctx, const char *path, const RsImage *im, int nco
                             "1..256", path, ncolors);
     uint8_t *d;
     size_t n;
-    int rc = quantized(ctx, im, ncolors, q, q_ud, effort_of(opts), &d, &n, info);
+    int rc = quantized(ctx, im, ncolors, q, q_ud, effort_of(opts), opts, &d, &n, info);
     if (rc != RS_OK)
         return write_fail(ctx, path, rc);
     rc = write_bytes(ctx, path, d, n);
@@ -1020,12 +1361,13 @@ typedef struct Fit {
 /* Try c colours at effort e; keep the result in f if it fits and is the
  * first fit or smaller. Returns RS_OK with *fits set, or an error. */
 static int fit_try(RsCtx *ctx, const RsImage *im, int c, PngQuantizeFn q, void *ud, int e,
+                   const PngOptOpts *opts,
                    size_t max, Fit *f, bool *fits, size_t *size)
 {
     uint8_t *d;
     size_t n;
     PngOptInfo info;
-    int rc = quantized(ctx, im, c, q, ud, e, &d, &n, &info);
+    int rc = quantized(ctx, im, c, q, ud, e, opts, &d, &n, &info);
     if (rc != RS_OK)
         return rc;
     *fits = n <= max;
@@ -1042,25 +1384,25 @@ static int fit_try(RsCtx *ctx, const RsImage *im, int c, PngQuantizeFn q, void *
 /* Largest colour count in 2..256 whose PNG fits in max (binary search at
  * effort <= 1, then the winner re-encoded at full effort if smaller). */
 static int fit_colors(RsCtx *ctx, const char *path, const RsImage *im, size_t max,
-                      PngQuantizeFn q, void *ud, int effort, Fit *f)
+                      PngQuantizeFn q, void *ud, const PngOptOpts *opts, Fit *f)
 {
-    int se = effort < 1 ? effort : 1, lo = 2, hi = 257;
+    int effort = effort_of(opts), se = effort < 1 ? effort : 1, lo = 2, hi = 257;
     bool fits = false;
     size_t n;
-    int rc = fit_try(ctx, im, 2, q, ud, se, max, f, &fits, &n);
+    int rc = fit_try(ctx, im, 2, q, ud, se, opts, max, f, &fits, &n);
     if (rc == RS_OK && !fits)
         return rs_fail(ctx, "cannot fit '%s' in %zu bytes: 2 colours already take %zu bytes",
                        path, max, n);
     while (rc == RS_OK && hi - lo > 1) {
         int mid = hi == 257 ? 256 : (lo + hi) / 2;
-        rc = fit_try(ctx, im, mid, q, ud, se, max, f, &fits, &n);
+        rc = fit_try(ctx, im, mid, q, ud, se, opts, max, f, &fits, &n);
         if (fits)
             lo = mid;
         else
             hi = mid;
     }
     if (rc == RS_OK && effort > se)
-        rc = fit_try(ctx, im, lo, q, ud, effort, max, f, &fits, &n);
+        rc = fit_try(ctx, im, lo, q, ud, effort, opts, max, f, &fits, &n);
     return rc;
 }
 
@@ -1078,7 +1420,7 @@ int png_opt_save_max_bytes(RsCtx *ctx, const char *path, const RsImage *im, size
             rc = rs_fail(ctx, "cannot fit '%s' in %zu bytes: the lossless PNG takes %zu bytes",
                          path, max_bytes, lossless);
         else
-            rc = fit_colors(ctx, path, im, max_bytes, q, q_ud, effort_of(opts), &f);
+            rc = fit_colors(ctx, path, im, max_bytes, q, q_ud, opts, &f);
     }
     if (rc != RS_OK) {
         rs_free(ctx, f.d);

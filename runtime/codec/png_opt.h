@@ -4,6 +4,11 @@
  * png_opt: the optimizing PNG writer (save(..., optimize: true), colors: N,
  * max_kb: N).
  *
+ * Effort 0 (a plain save) makes one encoding, streamed: the rows are packed,
+ * filtered and compressed (png_io.h's PngZ, at the level asked for) one by
+ * one, so only a few rows are in memory besides the image; png_opt_save
+ * writes them to the file as they come.
+ *
  * Lossless: the image is analysed (gray? alpha needed? a binary alpha that a
  * tRNS colour key can carry? at most 256 colours, so a palette with tRNS?
  * the smallest bit depth 1/2/4/8 that holds every value?), then several
@@ -33,7 +38,13 @@ typedef struct PngOptOpts {
                   * 3 = exhaustive zlib search on the best few; higher levels try
                   * more encodings, so they are smaller in practice (not
                   * guaranteed: each level prunes its own search) */
+    bool level_set; /* false: effort 0 compresses at PNG_LEVEL_DEFAULT */
+    int level;   /* effort 0: the compression level 0..9 (png_io.h's PngZ levels) */
 } PngOptOpts;
+
+/* PngOptInfo.zstrategy of an IDAT made by libdeflate (PngZ) rather than
+ * zlib: zlevel is then the PngZ level (effort 0) or libdeflate's 12. */
+#define PNG_ZSTRAT_LIBDEFLATE 100
 
 #define PNG_OPT_DEFAULT 2
 
@@ -44,7 +55,7 @@ typedef struct PngOptInfo {
     int ncolors;     /* palette entries written (colour type 3), else 0 */
     bool trns;       /* a tRNS chunk was written */
     int filter;      /* winning filter strategy: 0..4 fixed, 5 min-sum, 6 min-entropy */
-    int zlevel;      /* winning zlib level 1..9 */
+    int zlevel;      /* winning zlib level 1..9 (see PNG_ZSTRAT_LIBDEFLATE) */
     int zmem;        /* winning zlib memLevel */
     int zstrategy;   /* winning zlib strategy (Z_DEFAULT_STRATEGY, Z_FILTERED, ...) */
     int trials;      /* compressions run */

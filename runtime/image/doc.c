@@ -927,6 +927,38 @@ RsImage *img_doc_composite(RsCtx *ctx, const ImgDoc *d)
     return out;
 }
 
+/* Every pixel of im is opaque or entirely zero (which is how source-over
+ * onto transparency leaves it). */
+static bool opaque_or_clear(const RsImage *im)
+{
+    for (int y = 0; y < im->h; y++) {
+        const uint8_t *p = rs_px(im, 0, y);
+        for (int x = 0; x < im->w; x++, p += 4)
+            if (p[3] != 255 && (p[0] | p[1] | p[2] | p[3]))
+                return false;
+    }
+    return true;
+}
+
+const RsImage *img_doc_composite_view(const ImgDoc *d)
+{
+    if (d->mode.kind != CS_MODE_RGB)
+        return NULL;
+    const ImgLayer *only = NULL;
+    for (int i = 0; i < d->nlayers; i++) {
+        const ImgLayer *l = d->layers[i];
+        if (!l->visible || !(layer_opacity(l) > 0.0))
+            continue;
+        if (only || !l->img)
+            return NULL;
+        only = l;
+    }
+    if (!only || layer_opacity(only) < 1.0 || only->blend != IMG_BLEND_NORMAL ||
+        layer_mask(only) || has_styles(only) || !opaque_or_clear(only->img))
+        return NULL;
+    return only->img;
+}
+
 RsImage *img_doc_render_layer(RsCtx *ctx, const ImgDoc *d, int i)
 {
     if (check_index(ctx, d, i, "render layer") != RS_OK)

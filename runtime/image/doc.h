@@ -252,6 +252,12 @@ int img_stroke_pos_from_name(const char *name);
  * NULL on failure (ctx->err says why; "stopped" when the work limit hit). */
 RsImage *img_doc_composite(RsCtx *ctx, const ImgDoc *d);
 
+/* The composite without making it, when it equals one layer's pixels: one
+ * visible pixel layer at full opacity, normal mode, no mask or styles, every
+ * pixel opaque (or zero), RGB mode. The image is the layer's (borrowed,
+ * valid until the document changes); NULL when a real composite is needed. */
+const RsImage *img_doc_composite_view(const ImgDoc *d);
+
 /* Layer i alone as it would composite over transparency (mask, opacity,
  * styles; its blend mode has no effect on transparency), converted to the
  * document's mode: "save one layer". NULL on failure, e.g. for an adjustment

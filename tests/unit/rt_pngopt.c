@@ -35,13 +35,13 @@ static uint8_t *decode(const uint8_t *d, size_t n, int *w, int *h)
     return buf;
 }
 
-/* Encode im at effort e; check that it decodes to exactly im. */
-static int roundtrip(RsCtx *ctx, const RsImage *im, int e, PngOptInfo *info, size_t *size)
+/* Encode im with o; check that it decodes to exactly im. */
+static int roundtrip_opts(RsCtx *ctx, const RsImage *im, const PngOptOpts *o, PngOptInfo *info,
+                          size_t *size)
 {
-    PngOptOpts o = {e};
     uint8_t *d = NULL;
     size_t n = 0;
-    if (png_opt_encode(ctx, im, &o, &d, &n, info) != RS_OK) {
+    if (png_opt_encode(ctx, im, o, &d, &n, info) != RS_OK) {
         fprintf(stderr, "  encode failed: %s\n", ctx->err);
         return 0;
     }
@@ -59,6 +59,13 @@ static int roundtrip(RsCtx *ctx, const RsImage *im, int e, PngOptInfo *info, siz
     free(px);
     rs_free(ctx, d);
     return ok;
+}
+
+/* The same at effort e. */
+static int roundtrip(RsCtx *ctx, const RsImage *im, int e, PngOptInfo *info, size_t *size)
+{
+    PngOptOpts o = {.effort = e};
+    return roundtrip_opts(ctx, im, &o, info, size);
 }
 
 /* Deterministic pseudo-random numbers for test content. */
@@ -108,6 +115,45 @@ static void test_photos(RsCtx *ctx)
         }
         rs_image_free(ctx, im);
     }
+}
+
+static RsImage *drawing(RsCtx *ctx);
+
+/* Every compression level of the quick encoding keeps the exact pixels, of a
+ * photo (libdeflate's pieces: one, and a photo big enough for several) and
+ * of a drawing (zlib's stream); level 0 stores, 9 is smallest. */
+static void test_levels(RsCtx *ctx)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/astronaut.png", data_dir());
+    RsImage *small = img_load_file(ctx, path, NULL), *big = image_of(ctx, 1400, 1000);
+    CHECK(small != NULL);
+    if (!small)
+        return;
+    for (int y = 0; y < big->h; y++) /* mirrored tiles: four 1 MiB pieces */
+        for (int x = 0; x < big->w; x++) {
+            int sx = (x / 512) % 2 ? 511 - x % 512 : x % 512, sy = (y / 512) % 2 ? 511 - y % 512 : y % 512;
+            memcpy(rs_px(big, x, y), rs_px(small, sx, sy), 4);
+        }
+    RsImage *draw = drawing(ctx), *ims[3] = {small, big, draw};
+    for (int i = 0; i < 3; i++) {
+        size_t sizes[10];
+        for (int lv = 0; lv <= 9; lv++) {
+            if (i == 1 && lv != 0 && lv != 6)
+                continue;
+            PngOptOpts o = {.effort = 0, .level_set = true, .level = lv};
+            PngOptInfo info;
+            CHECK(roundtrip_opts(ctx, ims[i], &o, &info, &sizes[lv]));
+            CHECK_INT(info.zlevel, lv);
+            CHECK_INT(info.trials, 1);
+        }
+        CHECK(sizes[0] > sizes[6]);
+        if (i != 1)
+            CHECK(sizes[9] <= sizes[6] && sizes[9] < sizes[1]);
+    }
+    rs_image_free(ctx, small);
+    rs_image_free(ctx, big);
+    rs_image_free(ctx, draw);
 }
 
 /* A flat drawing: white page, a red box, a blue disc, black lines. */
@@ -251,7 +297,7 @@ static void test_alpha_types(RsCtx *ctx)
     CHECK_INT(info.bit_depth, 8);
     CHECK_INT(info.ncolors, 66);
     CHECK(info.trns);
-    PngOptOpts o = {2};
+    PngOptOpts o = {.effort = 2};
     uint8_t *d;
     size_t n;
     CHECK_INT(png_opt_encode(ctx, im, &o, &d, &n, NULL), RS_OK);
@@ -293,7 +339,7 @@ static void test_chunks_determinism(RsCtx *ctx)
     /* a 64x48 crop keeps this quick */
     RsImage *crop = rs_image_view(ctx, photo, 100, 100, 64, 48);
     for (int e = 0; e <= 3; e++) {
-        PngOptOpts o = {e};
+        PngOptOpts o = {.effort = e};
         uint8_t *a, *b;
         size_t na, nb;
         CHECK_INT(png_opt_encode(ctx, crop, &o, &a, &na, NULL), RS_OK);
@@ -426,7 +472,7 @@ static void test_colors_max(RsCtx *ctx)
     if (!photo)
         return;
     RsImage *im = rs_image_view(ctx, photo, 200, 100, 128, 128);
-    PngOptOpts o = {1};
+    PngOptOpts o = {.effort = 1};
     q_calls = 0;
     CHECK_INT(png_opt_save_colors(ctx, "rt_c.png", im, 300, gray_levels, NULL, &o, NULL), RS_ERR);
     CHECK_STR(ctx->err, "cannot write 'rt_c.png': a palette of 300 colours: the count must be "
@@ -513,7 +559,7 @@ static void test_oom(RsCtx *ctx)
         rs_ctx_init(&c);
         c.alloc = failing_alloc;
         alloc_budget = n;
-        PngOptOpts o = {1};
+        PngOptOpts o = {.effort = 1};
         uint8_t *d = NULL;
         size_t len;
         int rc = png_opt_encode(&c, im, &o, &d, &len, NULL);
@@ -556,6 +602,7 @@ int main(void)
     rs_ctx_init(&ctx);
     test_photos(&ctx);
     test_drawing(&ctx);
+    test_levels(&ctx);
     test_types(&ctx);
     test_alpha_types(&ctx);
     test_chunks_determinism(&ctx);

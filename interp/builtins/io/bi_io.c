@@ -120,10 +120,25 @@ static RsIndexed *quantize_cb(RsCtx *ctx, void *ud, const RsImage *img, int ncol
     return qz_quantize(ctx, img, ncolors, *(const QzDither *)ud);
 }
 
+void io_png_level(Interp *I, BiArgs *a, int il, IoPng *o)
+{
+    if (!a->given[il])
+        return;
+    int l = bi_int(I, a, il);
+    if (l < 0 || l > 9)
+        bi_arg_error(I, a, il, "compression must be 0 (none) to 9 (smallest), got %d", l);
+    if (o->optimize)
+        bi_arg_error(I, a, il, "compression: is for a plain save; optimize: true searches the "
+                               "compression settings itself");
+    o->level_set = true;
+    o->level = l;
+}
+
 /* Effort of the optimizer: one quick encoding unless optimize: true asks
  * for the thorough search. The quick one already picks gray, palette or RGB
- * and the bit depth by content; the search saves about 0.5% more on photos
- * and up to 3% on drawings, at 5-10 times the time (bench/png). */
+ * and the bit depth by content and compresses at compression: (default 6);
+ * the search also tries every filter strategy and zlib's and libdeflate's
+ * slowest settings (docs/lang/web.md has the numbers). */
 static int effort_of(const IoPng *o)
 {
     return o->optimize ? PNG_OPT_DEFAULT : 0;
@@ -132,7 +147,7 @@ static int effort_of(const IoPng *o)
 int io_png_write(Interp *I, const char *path, const RsImage *im, const IoPng *o,
                  PngOptInfo *info, int *ncolors_out)
 {
-    PngOptOpts po = {effort_of(o)};
+    PngOptOpts po = {.effort = effort_of(o), .level_set = o->level_set, .level = o->level};
     PngOptInfo tmp;
     QzDither d = o->dither;
     if (!info)
@@ -186,10 +201,16 @@ static void layer_names(const ImgDoc *d, char *buf, size_t cap)
 }
 
 /* The picture save() writes: the composite, or one layer (argument il). */
-static RsImage *picture_to_save(Interp *I, BiArgs *a, int il)
+static RsImage *picture_to_save(Interp *I, BiArgs *a, int il, bool *owned)
 {
     ImgDoc *d = interp_doc(I);
+    *owned = true;
     if (!a->given[il]) {
+        const RsImage *view = img_doc_composite_view(d);
+        if (view) { /* the one layer as it is: no copy */
+            *owned = false;
+            return (RsImage *)view;
+        }
         RsImage *im = img_doc_composite(&I->rs, d);
         if (!im)
             interp_rs_fail(I, RS_ERR);
@@ -211,7 +232,7 @@ static RsImage *picture_to_save(Interp *I, BiArgs *a, int il)
     return im;
 }
 
-enum { S_PATH, S_COLORS, S_DITHER, S_OPTIMIZE, S_MAXKB, S_LAYER, S_LOOP, S_DELAY };
+enum { S_PATH, S_COLORS, S_DITHER, S_OPTIMIZE, S_MAXKB, S_LAYER, S_LOOP, S_DELAY, S_COMPRESSION };
 
 void bi_io_save_png(Interp *I, BiArgs *a, const char *full)
 {
@@ -222,9 +243,12 @@ void bi_io_save_png(Interp *I, BiArgs *a, const char *full)
         bi_arg_error(I, a, S_DELAY, "delay: is for GIF files; '%s' is a PNG", path);
     IoPng o;
     io_png_args(I, a, S_COLORS, S_DITHER, S_OPTIMIZE, S_MAXKB, &o);
-    RsImage *im = picture_to_save(I, a, S_LAYER);
+    io_png_level(I, a, S_COMPRESSION, &o);
+    bool owned;
+    RsImage *im = picture_to_save(I, a, S_LAYER, &owned);
     int rc = io_png_write(I, full, im, &o, NULL, NULL);
-    rs_image_free(&I->rs, im);
+    if (owned)
+        rs_image_free(&I->rs, im);
     if (rc != RS_OK)
         io_write_fail(I, a, S_PATH, S_MAXKB, rc);
 }
@@ -237,6 +261,7 @@ static Value bi_save_image(Interp *I, BiArgs *a)
     io_require_png(I, a, 1, path);
     IoPng o;
     io_png_args(I, a, 2, 3, 4, 5, &o);
+    io_png_level(I, a, 6, &o);
     char full[4096];
     bi_path_out(I, path, full, sizeof full);
     int rc = io_png_write(I, full, im->rgba, &o, NULL, NULL);
@@ -492,7 +517,8 @@ const Builtin bi_io_table[] = {
      "Crop the document to the bounding box of what differs from its top-left pixel."},
     /* this file */
     {"save_image", bi_save_image,
-     "img:image, path:str, colors:int?, dither:any?, optimize:bool=false, max_kb:num?",
+     "img:image, path:str, colors:int?, dither:any?, optimize:bool=false, max_kb:num?, "
+     "compression:int?",
      "Write an image value as PNG (options as save(): colors: N quantizes, optimize: true "
      "finds the smallest lossless file, max_kb: the best quality that fits)."},
     {"identify", bi_identify, "path:str",

@@ -24,6 +24,8 @@ typedef struct IoPng {
     QzDither dither;     /* dithering when quantizing */
     bool optimize;       /* lossless: the thorough search instead of one quick encoding */
     size_t max_bytes;    /* > 0: the best quality that fits (lossless or 2..256 colours) */
+    bool level_set;      /* compression: given */
+    int level;           /* compression: 0 (stored) .. 9 (smallest) of a plain save */
 } IoPng;
 
 /* The builtins of the other files; bi_io.c has the one table. */
@@ -49,6 +51,10 @@ void io_web_free(Interp *I);
 /* Read colors: (argument ic), dither: (id), optimize: (io) and max_kb: (ik)
  * of a save-like builtin into *o. Raises on bad values and bad combinations. */
 void io_png_args(Interp *I, BiArgs *a, int ic, int id, int io, int ik, IoPng *o);
+
+/* Read compression: (argument il) into *o (after io_png_args). Raises on a
+ * level outside 0..9 and with optimize: true. */
+void io_png_level(Interp *I, BiArgs *a, int il, IoPng *o);
 
 /* The dither of argument i: nil/false "none", true "floyd-steinberg", or a
  * name qz_dither_parse knows. Raises on anything else. */
