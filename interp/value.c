@@ -133,6 +133,7 @@ Value val_native(Interp *I, const NativeKind *kind, void *data, size_t bytes)
     n->kind = kind;
     n->data = data;
     n->obj.size += bytes;
+    I->gc_bytes += bytes; /* a big image makes the next safe point collect */
     return val_obj(&n->obj);
 }
 

@@ -521,16 +521,32 @@ int img_fit_rect(RsCtx *ctx, int sw, int sh, int bw, int bh, ImgFit fit, ImgAnch
     return RS_OK;
 }
 
-/* Source-over the resampled part onto the canvas at (x0, y0). */
-static void draw_part(RsCanvas *dst, const RsImage *part, int x0, int y0)
+/* Source-over the w x h pixels of part at (sx, sy) onto the canvas at (x0,
+ * y0), which the caller has clipped: runs of opaque pixels are copied whole
+ * (their palette index becomes none), the others are blended one by one. */
+static void draw_part(RsCanvas *dst, const RsImage *part, int sx, int sy, int w, int h, int x0,
+                      int y0)
 {
-    for (int y = 0; y < part->h; y++) {
-        const uint8_t *p = rs_px(part, 0, y);
-        for (int x = 0; x < part->w; x++, p += 4) {
-            if (p[3] == 0)
+    for (int y = 0; y < h; y++) {
+        const uint8_t *p = rs_px(part, sx, sy + y);
+        uint8_t *d = rs_px(dst->img, x0, y0 + y);
+        uint8_t *di = dst->index ? dst->index + (size_t)(y0 + y) * dst->index_stride + x0 : NULL;
+        for (int x = 0; x < w;) {
+            int run = x;
+            while (run < w && p[4 * run + 3] == 255)
+                run++;
+            if (run > x) {
+                memcpy(d + 4 * x, p + 4 * x, (size_t)(run - x) * 4);
+                if (di)
+                    memset(di + x, RS_NOINDEX, (size_t)(run - x));
+                x = run;
                 continue;
-            RsPaint paint = rs_paint_rgba(p, RS_OP_COPY);
-            rs_plot(dst, x0 + x, y0 + y, &paint);
+            }
+            if (p[4 * x + 3] != 0) {
+                RsPaint paint = rs_paint_rgba(p + 4 * x, RS_OP_COPY);
+                rs_plot(dst, x0 + x, y0 + y, &paint);
+            }
+            x++;
         }
     }
 }
@@ -548,18 +564,16 @@ int img_draw(RsCtx *ctx, RsCanvas *dst, const RsImage *src, ImgRect place, ImgRe
     ImgRect vis = rect_clip(place, clip);
     if (!vis.w)
         return RS_OK;
+    if (place.w == src->w && place.h == src->h) { /* natural size: no resampling */
+        draw_part(dst, src, vis.x - place.x, vis.y - place.y, vis.w, vis.h, vis.x, vis.y);
+        return RS_OK;
+    }
     RsImage *part = rs_image_new(ctx, vis.w, vis.h, NULL);
     if (!part)
         return RS_ERR;
-    int rc = RS_OK;
-    if (place.w == src->w && place.h == src->h)
-        for (int y = 0; y < vis.h; y++)
-            memcpy(rs_px(part, 0, y), rs_px(src, vis.x - place.x, vis.y - place.y + y),
-                   (size_t)vis.w * 4);
-    else
-        rc = resample_into(ctx, src, place.w, place.h, vis.x - place.x, vis.y - place.y, part, f);
+    int rc = resample_into(ctx, src, place.w, place.h, vis.x - place.x, vis.y - place.y, part, f);
     if (rc == RS_OK)
-        draw_part(dst, part, vis.x, vis.y);
+        draw_part(dst, part, 0, 0, vis.w, vis.h, vis.x, vis.y);
     rs_image_free(ctx, part);
     return rc;
 }

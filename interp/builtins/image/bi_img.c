@@ -376,23 +376,53 @@ static int run_op(RsCtx *ctx, RsImage *img, const RsImage *sel, ImgOpFn op, cons
     return rc;
 }
 
+/* Can fade() still be called? Only if some source mentions it, or at the
+ * prompt (where the next line is not known yet): a script's text is all
+ * known before it runs. */
+static bool fade_possible(const Interp *I)
+{
+    for (const Source *s = I->sources; s; s = s->next)
+        if (strcmp(s->name, "<repl>") == 0 || strstr(s->text, "fade"))
+            return true;
+    return false;
+}
+
+/* Does any pixel of layer l carry a palette index? */
+static bool has_index(const ImgDoc *d, const ImgLayer *l)
+{
+    size_t n = (size_t)d->w * (size_t)d->h;
+    for (size_t i = 0; l->index && i < n; i++)
+        if (l->index[i] != RS_NOINDEX)
+            return true;
+    return false;
+}
+
+/* The layer as it was before an operation is kept for fade() and to find
+ * the pixels that lose their palette index; a run that needs neither skips
+ * the copy (a whole layer of memory and time). */
 static void run_layer(Interp *I, ImgOpFn op, const void *ud, bool boxed)
 {
     ImgLayer *l = img_target(I);
     ImgDoc *d = I->doc;
     BiImg *st = I->img;
     const RsImage *sel = st->sel;
+    bool fade = fade_possible(I);
     fade_clear(I, st);
-    st->fade_before = rs_image_clone(&I->rs, l->img);
-    if (!st->fade_before || (sel && !(st->fade_sel = rs_image_clone(&I->rs, sel)))) {
-        fade_clear(I, st);
-        interp_rs_fail(I, RS_ERR);
+    if (fade || has_index(d, l)) {
+        st->fade_before = rs_image_clone(&I->rs, l->img);
+        if (!st->fade_before || (fade && sel && !(st->fade_sel = rs_image_clone(&I->rs, sel)))) {
+            fade_clear(I, st);
+            interp_rs_fail(I, RS_ERR);
+        }
     }
     int rc = run_op(&I->rs, l->img, sel, op, ud, boxed);
-    drop_changed_index(d, l, st->fade_before);
-    if (rc != RS_OK) {
+    if (st->fade_before)
+        drop_changed_index(d, l, st->fade_before);
+    if (rc != RS_OK || !fade) {
         fade_clear(I, st);
-        img_fail(I, rc);
+        if (rc != RS_OK)
+            img_fail(I, rc);
+        return;
     }
     st->fade_doc = d;
     st->fade_layer = l;
