@@ -445,6 +445,10 @@ static int write_png(RsCtx *ctx, FILE *f, const char *path, const RsImage *im, P
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
     for (int y = 0; y < im->h; y++) {
+        if (rs_tick(ctx, (uint64_t)im->w * 4) != RS_OK) {
+            png_destroy_write_struct(&png, &info);
+            return RS_STOP;
+        }
         pack_row(row, rs_px(im, 0, y), im->w, color);
         png_write_row(png, row);
     }

@@ -27,8 +27,10 @@ typedef struct PngSaveOpts {
     int level;        /* zlib level 0..9; -1 = default (6) */
 } PngSaveOpts;
 
-/* Write im to path as PNG, atomically. Returns RS_OK or RS_ERR with ctx->err
- * naming the reason ("cannot write 'out/x.png': No such file or directory"). */
+/* Write im to path as PNG (libpng), atomically. Returns RS_OK, RS_ERR with
+ * ctx->err naming the reason ("cannot write 'out/x.png': No such file or
+ * directory"), or RS_STOP when the tick hook stopped it (a tick per row; no
+ * file is left). */
 int png_save(RsCtx *ctx, const char *path, const RsImage *im, const PngSaveOpts *opts);
 
 /* The colour type PNG_AUTO would choose for im. */
