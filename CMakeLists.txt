@@ -77,6 +77,14 @@ list(REMOVE_ITEM GFX_INTERP_SRC ${CMAKE_SOURCE_DIR}/interp/main.c)
 add_library(gfx_interp STATIC ${GFX_INTERP_SRC})
 target_include_directories(gfx_interp PUBLIC ${CMAKE_SOURCE_DIR}/interp)
 target_compile_options(gfx_interp PRIVATE ${GFX_WARN})
+# Values are 16-byte structs returned in two registers; GCC's basic-block
+# vectorizer packs them into one SSE register and back on every return,
+# which costs the evaluator about a tenth of its time (bench/lang).
+include(CheckCCompilerFlag)
+check_c_compiler_flag(-fno-tree-slp-vectorize GFX_HAVE_NO_SLP)
+if(GFX_HAVE_NO_SLP)
+  target_compile_options(gfx_interp PRIVATE -fno-tree-slp-vectorize)
+endif()
 target_compile_definitions(gfx_interp PRIVATE GFX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(gfx_interp PUBLIC gfx_grammar gfx_runtime Threads::Threads)
 if(EDIT_LIBRARY AND EDIT_INCLUDE_DIR)

@@ -340,7 +340,7 @@ static inline Value operand(Interp *I, const Ast *c)
 /* One handler per arithmetic/comparison operator, and a variant for a
  * constant right operand (x + 1, i % 2): numbers take the fast path. */
 #define NUM_HANDLERS(name, expr)                                          \
-    static Value h_##name(Interp *I, const Ast *n)                        \
+    __attribute__((noinline)) static Value h_##name(Interp *I, const Ast *n) \
     {                                                                     \
         Value a = operand(I, n->a);                                       \
         if (a.type != VAL_NUM)                                            \
@@ -351,7 +351,7 @@ static inline Value operand(Interp *I, const Ast *c)
         double x = a.as.num, y = b.as.num;                                \
         return expr;                                                      \
     }                                                                     \
-    static Value h_##name##_k(Interp *I, const Ast *n)                    \
+    __attribute__((noinline)) static Value h_##name##_k(Interp *I, const Ast *n) \
     {                                                                     \
         Value a = operand(I, n->a);                                       \
         if (a.type != VAL_NUM)                                            \
@@ -360,16 +360,45 @@ static inline Value operand(Interp *I, const Ast *c)
         return expr;                                                      \
     }
 
-NUM_HANDLERS(add, val_num(x + y))
-NUM_HANDLERS(sub, val_num(x - y))
-NUM_HANDLERS(mul, val_num(x * y))
-NUM_HANDLERS(div, y == 0 ? div_zero(I, n) : val_num(x / y))
-NUM_HANDLERS(mod, y == 0 ? div_zero(I, n) : val_num(x - fast_floor(x / y) * y))
-NUM_HANDLERS(pow, val_num(pow(x, y)))
-NUM_HANDLERS(lt, val_bool(x < y))
-NUM_HANDLERS(le, val_bool(x <= y))
-NUM_HANDLERS(gt, val_bool(x > y))
-NUM_HANDLERS(ge, val_bool(x >= y))
+/* Variants for the operand shapes ev_prepare sees (L a local, G a global, K
+ * a number literal, E any other expression): the leaves are read in place
+ * and an E is evaluated without the leaf tests. Anything but two numbers
+ * goes back to the general handler, which re-reads the leaves (they have no
+ * side effects) and raises or takes the slow path. */
+#define LOCAL_OF(c) (I->stack[I->fp + (size_t)(c)->slot])
+#define GLOBAL_OF(c) (I->globals[(c)->slot].value)
+#define SHAPED_HANDLER(name, shape, expr, geta, getb, slow)               \
+    static Value h_##name##_##shape(Interp *I, const Ast *n)              \
+    {                                                                     \
+        Value a = geta;                                                   \
+        if (a.type != VAL_NUM)                                            \
+            return slow;                                                  \
+        Value b = getb;                                                   \
+        if (b.type != VAL_NUM)                                            \
+            return binop_numobj(I, n, a, b);                              \
+        double x = a.as.num, y = b.as.num;                                \
+        return expr;                                                      \
+    }
+#define SHAPED_HANDLERS(name, expr)                                                     \
+    NUM_HANDLERS(name, expr)                                                            \
+    SHAPED_HANDLER(name, lk, expr, LOCAL_OF(n->a), val_num(n->b->num), h_##name##_k(I, n))  \
+    SHAPED_HANDLER(name, gk, expr, GLOBAL_OF(n->a), val_num(n->b->num), h_##name##_k(I, n)) \
+    SHAPED_HANDLER(name, ek, expr, EVAL(n->a), val_num(n->b->num), binop_obj(I, n, a))      \
+    SHAPED_HANDLER(name, ll, expr, LOCAL_OF(n->a), LOCAL_OF(n->b), h_##name(I, n))          \
+    SHAPED_HANDLER(name, le, expr, LOCAL_OF(n->a), EVAL(n->b), h_##name(I, n))              \
+    SHAPED_HANDLER(name, ge, expr, GLOBAL_OF(n->a), EVAL(n->b), h_##name(I, n))             \
+    SHAPED_HANDLER(name, ee, expr, EVAL(n->a), EVAL(n->b), binop_obj(I, n, a))
+
+SHAPED_HANDLERS(add, val_num(x + y))
+SHAPED_HANDLERS(sub, val_num(x - y))
+SHAPED_HANDLERS(mul, val_num(x * y))
+SHAPED_HANDLERS(div, y == 0 ? div_zero(I, n) : val_num(x / y))
+SHAPED_HANDLERS(mod, y == 0 ? div_zero(I, n) : val_num(x - fast_floor(x / y) * y))
+SHAPED_HANDLERS(pow, val_num(pow(x, y)))
+SHAPED_HANDLERS(lt, val_bool(x < y))
+SHAPED_HANDLERS(le, val_bool(x <= y))
+SHAPED_HANDLERS(gt, val_bool(x > y))
+SHAPED_HANDLERS(ge, val_bool(x >= y))
 
 static Value h_eq(Interp *I, const Ast *n)
 {
@@ -538,6 +567,7 @@ static Value eval_range(Interp *I, const Ast *n)
 /* {====== Calls ======} */
 
 static Value call_fn(Interp *I, ObjFn *fn, const Ast *call, size_t argbase, int nargs);
+static Value unset(Interp *I, const Ast *n);
 
 /* Evaluate a call's arguments onto the stack; returns how many. */
 static int push_args(Interp *I, const Ast *call)
@@ -545,7 +575,9 @@ static int push_args(Interp *I, const Ast *call)
     interp_reserve(I, (size_t)call->nitems);
     for (int i = 0; i < call->nitems; i++) {
         const Ast *arg = call->items[i];
-        interp_push(I, EVAL(arg->kind == AST_NAMED ? arg->a : arg));
+        Value v = EVAL(arg->kind == AST_NAMED ? arg->a : arg);
+        /* evaluation leaves sp where it was, so the room reserved is still there */
+        I->stack[I->sp++] = v;
     }
     return call->nitems;
 }
@@ -559,11 +591,9 @@ static Value call_builtin(Interp *I, const Builtin *bi, const Ast *call)
     return r;
 }
 
-static Value eval_call(Interp *I, const Ast *n)
+/* Call the value f (already evaluated) of call node n. */
+__attribute__((noinline)) static Value call_value_node(Interp *I, const Ast *n, Value f)
 {
-    if (n->a->kind == AST_IDENT && n->a->scope == SC_BUILTIN)
-        return call_builtin(I, n->a->ref, n);
-    Value f = EVAL(n->a);
     size_t base = I->sp;
     interp_push(I, f);
     if (val_is(f, OBJ_FN)) {
@@ -582,6 +612,13 @@ static Value eval_call(Interp *I, const Ast *n)
     rt_error(I, n->a, "attempt to call %s%s%s%s", val_type_name(f),
              n->a->kind == AST_IDENT ? " '" : "", n->a->kind == AST_IDENT ? n->a->str : "",
              n->a->kind == AST_IDENT ? "'" : "");
+}
+
+static Value eval_call(Interp *I, const Ast *n)
+{
+    if (n->a->kind == AST_IDENT && n->a->scope == SC_BUILTIN)
+        return call_builtin(I, n->a->ref, n);
+    return call_value_node(I, n, EVAL(n->a));
 }
 
 /* Bind arguments at argbase to the parameters of fn in the frame at base. */
@@ -623,26 +660,49 @@ static void fill_defaults(Interp *I, ObjFn *fn)
     }
 }
 
-static void push_trace(Interp *I, const char *name, const Ast *call)
+__attribute__((noinline)) _Noreturn static void too_deep(Interp *I, const Ast *call)
 {
-    if (I->nframes == I->cap_frames) {
-        int ncap = I->cap_frames ? I->cap_frames * 2 : 32;
-        I->frames = gfx_realloc(I, I->frames, sizeof(TraceFrame) * (size_t)I->cap_frames,
-                                sizeof(TraceFrame) * (size_t)ncap);
-        I->cap_frames = ncap;
-    }
-    TraceFrame *f = &I->frames[I->nframes++];
-    f->fn = name;
-    f->src = I->cur_src;
-    f->loc = call ? call->loc : (SrcLoc){0, 0, 0, 0};
+    rt_error(I, call, "stack overflow: more than %d nested calls (raise it with --max-depth)",
+             I->lim.max_depth);
+}
+
+/* Run fn's body in the frame at base, whose slots hold the bound parameters
+ * (defaults: fill the missing ones) and UNDEF elsewhere; sp is past them.
+ * The call is on the chain of active calls while the body runs. */
+static inline __attribute__((always_inline)) Value run_frame(Interp *I, ObjFn *fn,
+                                                              const Ast *call, size_t base,
+                                                              bool defaults)
+{
+    CallFrame cf = {I->calls, fn->name, I->cur_src, call};
+    size_t old_fp = I->fp;
+    const Source *old_src = I->cur_src;
+    I->calls = &cf;
+    I->depth++;
+    I->fp = base;
+    I->cur_src = fn->src;
+    if (defaults)
+        fill_defaults(I, fn);
+    int st = ev_exec_block(I, fn->decl->a);
+    /* word by word: I->ret was stored as two words, and a 16-byte load of
+     * them (or of a nil built in memory) would wait for both stores */
+    Value r;
+    r.type = st == EV_RETURN ? I->ret.type : VAL_NIL;
+    r.as.bits = st == EV_RETURN ? I->ret.as.bits : 0;
+    I->ret.type = VAL_NIL;
+    I->ret.as.bits = 0;
+    I->depth--;
+    I->fp = old_fp;
+    I->cur_src = old_src;
+    I->calls = cf.prev;
+    I->sp = base;
+    return r;
 }
 
 static Value call_fn(Interp *I, ObjFn *fn, const Ast *call, size_t argbase, int nargs)
 {
     const Ast *decl = fn->decl;
     if (I->depth >= I->lim.max_depth)
-        rt_error(I, call, "stack overflow: more than %d nested calls (raise it with --max-depth)",
-                 I->lim.max_depth);
+        too_deep(I, call);
     interp_gc_maybe(I);
     size_t base = I->sp;
     interp_reserve(I, (size_t)decl->nslots);
@@ -650,20 +710,42 @@ static Value call_fn(Interp *I, ObjFn *fn, const Ast *call, size_t argbase, int 
         I->stack[base + (size_t)i] = val_undef();
     I->sp = base + (size_t)decl->nslots;
     bind_params(I, fn, call, argbase, nargs, base);
-    push_trace(I, fn->name, call);
-    size_t old_fp = I->fp;
-    const Source *old_src = I->cur_src;
-    I->depth++;
-    I->fp = base;
-    I->cur_src = fn->src;
-    fill_defaults(I, fn);
-    int st = ev_exec_block(I, decl->a);
-    Value r = st == EV_RETURN ? I->ret : val_nil();
-    I->ret = val_nil();
-    I->depth--;
-    I->fp = old_fp;
-    I->cur_src = old_src;
-    I->nframes--;
+    return run_frame(I, fn, call, base, true);
+}
+
+/* f(a, b, ...) with f a local or global name and every argument positional,
+ * no block: when f holds a user function taking exactly that many
+ * parameters, the arguments are evaluated straight into its frame (which
+ * starts after f, kept on the stack for the collector); anything else takes
+ * the general path. */
+static Value h_call_pos(Interp *I, const Ast *n)
+{
+    const Ast *callee = n->a;
+    Value f = callee->scope == SC_LOCAL ? LOCAL_OF(callee) : GLOBAL_OF(callee);
+    if (!val_is(f, OBJ_FN) || AS_FN(f)->decl->nitems != n->nitems)
+        return f.type == VAL_UNDEF ? unset(I, callee) : call_value_node(I, n, f);
+    ObjFn *fn = AS_FN(f);
+    size_t ns = (size_t)fn->decl->nslots, base = I->sp;
+    if (base + 1 + ns > I->cap)
+        interp_reserve(I, ns + 1);
+    I->stack[base] = f;
+    I->sp = base + 1;
+    if (n->nitems == 1) { /* the common case, without the loop */
+        Value v = EVAL(n->items[0]);
+        I->stack[I->sp++] = v;
+    } else {
+        for (int i = 0; i < n->nitems; i++) {
+            Value v = EVAL(n->items[i]);
+            I->stack[I->sp++] = v;
+        }
+    }
+    for (size_t i = (size_t)n->nitems; i < ns; i++)
+        I->stack[base + 1 + i] = val_undef();
+    I->sp = base + 1 + ns;
+    if (I->depth >= I->lim.max_depth)
+        too_deep(I, n);
+    interp_gc_maybe(I);
+    Value r = run_frame(I, fn, n, base + 1, false);
     I->sp = base;
     return r;
 }
@@ -722,26 +804,60 @@ static EvalFn ident_handler(const Ast *n)
     }
 }
 
+/* The shape of an operand for the shaped handlers: 'l' local, 'g' global,
+ * 'k' number literal, 'e' an expression that is none of these and no other
+ * leaf, 'x' anything else (constants, builtins as values). */
+static char operand_shape(const Ast *c)
+{
+    if (c->kind == AST_NUM)
+        return 'k';
+    if (c->kind == AST_IDENT)
+        return c->scope == SC_LOCAL ? 'l' : c->scope == SC_GLOBAL ? 'g' : 'x';
+    return 'e';
+}
+
+/* Pick the variant of an arithmetic or comparison handler for the shapes of
+ * a and b (the general one when there is none). */
+#define PICK_SHAPED(name)                                                       \
+    (sa == 'l' && sb == 'k'   ? h_##name##_lk                                   \
+     : sa == 'g' && sb == 'k' ? h_##name##_gk                                   \
+     : sa == 'e' && sb == 'k' ? h_##name##_ek                                   \
+     : sa == 'l' && sb == 'l' ? h_##name##_ll                                   \
+     : sa == 'l' && sb == 'e' ? h_##name##_le                                   \
+     : sa == 'g' && sb == 'e' ? h_##name##_ge                                   \
+     : sa == 'e' && sb == 'e' ? h_##name##_ee                                   \
+     : sb == 'k'              ? h_##name##_k                                    \
+                              : h_##name)
+
 static EvalFn binary_handler(const Ast *n)
 {
-    bool k = n->b->kind == AST_NUM;
+    char sa = operand_shape(n->a), sb = operand_shape(n->b);
     switch (n->op) {
-    case '+': return k ? h_add_k : h_add;
-    case '-': return k ? h_sub_k : h_sub;
-    case '*': return k ? h_mul_k : h_mul;
-    case '/': return k ? h_div_k : h_div;
-    case '%': return k ? h_mod_k : h_mod;
-    case OP_POW: return k ? h_pow_k : h_pow;
-    case '<': return k ? h_lt_k : h_lt;
-    case OP_LE: return k ? h_le_k : h_le;
-    case '>': return k ? h_gt_k : h_gt;
-    case OP_GE: return k ? h_ge_k : h_ge;
+    case '+': return PICK_SHAPED(add);
+    case '-': return PICK_SHAPED(sub);
+    case '*': return PICK_SHAPED(mul);
+    case '/': return PICK_SHAPED(div);
+    case '%': return PICK_SHAPED(mod);
+    case OP_POW: return PICK_SHAPED(pow);
+    case '<': return PICK_SHAPED(lt);
+    case OP_LE: return PICK_SHAPED(le);
+    case '>': return PICK_SHAPED(gt);
+    case OP_GE: return PICK_SHAPED(ge);
     case OP_EQ:
     case OP_NE: return h_eq;
     case OP_AND: return h_and;
     case OP_OR: return h_or;
     default: return h_bad_expr;
     }
+}
+
+/* Are all of a call's arguments positional? */
+static bool positional(const Ast *call)
+{
+    for (int i = 0; i < call->nitems; i++)
+        if (call->items[i]->kind == AST_NAMED)
+            return false;
+    return true;
 }
 
 static EvalFn expr_handler(const Ast *n)
@@ -752,7 +868,12 @@ static EvalFn expr_handler(const Ast *n)
     case AST_BINARY: return binary_handler(n);
     case AST_UNARY: return eval_unary;
     case AST_CALL:
-        return n->a->kind == AST_IDENT && n->a->scope == SC_BUILTIN ? h_call_builtin : eval_call;
+        if (n->a->kind == AST_IDENT && n->a->scope == SC_BUILTIN)
+            return h_call_builtin;
+        return n->a->kind == AST_IDENT && (n->a->scope == SC_LOCAL || n->a->scope == SC_GLOBAL) &&
+                       !n->b && positional(n)
+                   ? h_call_pos
+                   : eval_call;
     case AST_STR: return h_str;
     case AST_BOOL: return h_bool;
     case AST_NIL: return h_nil;

@@ -186,7 +186,8 @@ int interp_pcall(Interp *I, void (*fn)(Interp *, void *), void *ud)
     ErrJmp j;
     j.prev = I->jmp;
     size_t sp = I->sp, fp = I->fp;
-    int depth = I->depth, nframes = I->nframes, ngstack = I->ngstack;
+    int depth = I->depth, ngstack = I->ngstack;
+    CallFrame *calls = I->calls;
     const Source *src = I->cur_src;
     I->jmp = &j;
     if (setjmp(j.buf) == 0) {
@@ -202,7 +203,7 @@ int interp_pcall(Interp *I, void (*fn)(Interp *, void *), void *ud)
     I->sp = sp;
     I->fp = fp;
     I->depth = depth;
-    I->nframes = nframes;
+    I->calls = calls;
     I->cur_src = src;
     I->cur_call = NULL;
     I->cur_bi = NULL;
@@ -228,19 +229,19 @@ static void capture_trace(Interp *I)
     ErrorInfo *e = &I->err;
     e->ntrace = 0;
     e->trace_total = 0;
-    int covered = 0;
-    for (int i = I->nframes - 1; i >= 0; i--) {
+    int covered = 0, total = 0;
+    for (const CallFrame *c = I->calls; c; c = c->prev, total++) {
+        TraceFrame f = {c->fn, c->src, c->call ? c->call->loc : (SrcLoc){0, 0, 0, 0}, 1};
         TraceFrame *last = e->ntrace ? &e->trace[e->ntrace - 1] : NULL;
-        if (last && same_frame(last, &I->frames[i])) {
+        if (last && same_frame(last, &f)) {
             last->repeat++;
             covered++;
         } else if (e->ntrace < 8) {
-            e->trace[e->ntrace] = I->frames[i];
-            e->trace[e->ntrace++].repeat = 1;
+            e->trace[e->ntrace++] = f;
             covered++;
         }
     }
-    e->trace_total = I->nframes - covered;
+    e->trace_total = total - covered;
 }
 
 void interp_raise_loc(Interp *I, int code, const Source *src, SrcLoc loc, const char *msg)
@@ -405,7 +406,6 @@ void interp_free(Interp *I)
     }
     gfx_free(I, I->stack, sizeof(Value) * I->cap);
     gfx_free(I, I->globals, sizeof(Global) * (size_t)I->cap_globals);
-    gfx_free(I, I->frames, sizeof(TraceFrame) * (size_t)I->cap_frames);
     gfx_free(I, I->gstack, sizeof(GState) * (size_t)I->cap_gstack);
     sb_free(&I->scratch);
     for (int i = 0; i < I->noutputs; i++)

@@ -59,6 +59,15 @@ typedef struct TraceFrame {
     int repeat;            /* in ErrorInfo: how many identical frames this stands for */
 } TraceFrame;
 
+/* One active call of a user function: it lives in the C frame of the call
+ * (eval.c), linked innermost first; a raise turns the chain into a trace. */
+typedef struct CallFrame {
+    struct CallFrame *prev;
+    const char *fn;        /* callee name */
+    const struct Source *src; /* where the call is */
+    const Ast *call;       /* the call node (NULL: called from C) */
+} CallFrame;
+
 /* The error being raised or last raised. */
 typedef struct ErrorInfo {
     int code;              /* exit code class: 65 syntax, 70 runtime, 74 I/O */
@@ -126,8 +135,7 @@ struct Interp {
     ErrJmp *jmp;
     ErrorInfo err;
     const Source *cur_src; /* source of the code being run */
-    TraceFrame *frames;    /* call stack (for traces) */
-    int nframes, cap_frames;
+    CallFrame *calls;      /* active calls, innermost first (for traces) */
     const Ast *cur_call;   /* the builtin call being run */
     const Ast *cur_stmt;   /* the statement being run (default error span) */
     const struct Builtin *cur_bi;

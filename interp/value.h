@@ -40,6 +40,7 @@ typedef struct Value {
         bool b;
         Color color;
         Obj *obj;
+        uint64_t bits; /* all 8 bytes: constructors set them whole (see val_bool) */
     } as;
 } Value;
 
@@ -123,10 +124,17 @@ typedef struct ObjNative {
 } ObjNative;
 
 /* {====== Constructors ======} */
-static inline Value val_nil(void) { Value v = {.type = VAL_NIL}; return v; }
-static inline Value val_undef(void) { Value v = {.type = VAL_UNDEF}; return v; }
-static inline Value val_num(double n) { Value v = {.type = VAL_NUM, .as.num = n}; return v; }
-static inline Value val_bool(bool b) { Value v = {.type = VAL_BOOL, .as.b = b}; return v; }
+static inline Value val_nil(void) { Value v = {.type = VAL_NIL, .as.bits = 0}; return v; }
+static inline Value val_undef(void) { Value v = {.type = VAL_UNDEF, .as.bits = 0}; return v; }
+static inline Value val_num(double n)
+{
+    union { double d; uint64_t u; } w = {.d = n}; /* the bits, so they go to a register */
+    Value v = {.type = VAL_NUM, .as.bits = w.u};
+    return v;
+}
+/* The whole word is written (b is its low byte), so a value made in
+ * registers is read back from memory without a partial-store stall. */
+static inline Value val_bool(bool b) { Value v = {.type = VAL_BOOL, .as.bits = b}; return v; }
 static inline Value val_color(Color c) { Value v = {.type = VAL_COLOR, .as.color = c}; return v; }
 static inline Value val_obj(Obj *o) { Value v = {.type = VAL_OBJ, .as.obj = o}; return v; }
 
