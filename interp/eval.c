@@ -367,27 +367,51 @@ static inline Value operand(Interp *I, const Ast *c)
  * side effects) and raises or takes the slow path. */
 #define LOCAL_OF(c) (I->stack[I->fp + (size_t)(c)->slot])
 #define GLOBAL_OF(c) (I->globals[(c)->slot].value)
-#define SHAPED_HANDLER(name, shape, expr, geta, getb, slow)               \
+
+/* The number in v, from its bits (so it moves register to register). */
+static inline double num_bits(uint64_t bits)
+{
+    union { uint64_t u; double d; } w = {.u = bits};
+    return w.d;
+}
+
+/* A leaf operand (local or global) is read word by word where it lies: the
+ * slot was written as two words, and a 16-byte load would stall on them. */
+#define LEAF_HANDLER(name, shape, expr, slot_of, getb, slow)              \
     static Value h_##name##_##shape(Interp *I, const Ast *n)              \
     {                                                                     \
-        Value a = geta;                                                   \
-        if (a.type != VAL_NUM)                                            \
+        const Value *pa = &slot_of(n->a);                                 \
+        if (pa->type != VAL_NUM)                                          \
             return slow;                                                  \
+        double x = num_bits(pa->as.bits);                                 \
+        Value b = getb;                                                   \
+        if (b.type != VAL_NUM)                                            \
+            return binop_numobj(I, n, val_num(x), b);                     \
+        double y = num_bits(b.as.bits);                                   \
+        return expr;                                                      \
+    }
+#define EXPR_HANDLER(name, shape, expr, getb)                             \
+    static Value h_##name##_##shape(Interp *I, const Ast *n)              \
+    {                                                                     \
+        Value a = EVAL(n->a);                                             \
+        if (a.type != VAL_NUM)                                            \
+            return binop_obj(I, n, a);                                    \
+        double x = num_bits(a.as.bits);                                   \
         Value b = getb;                                                   \
         if (b.type != VAL_NUM)                                            \
             return binop_numobj(I, n, a, b);                              \
-        double x = a.as.num, y = b.as.num;                                \
+        double y = num_bits(b.as.bits);                                   \
         return expr;                                                      \
     }
-#define SHAPED_HANDLERS(name, expr)                                                     \
-    NUM_HANDLERS(name, expr)                                                            \
-    SHAPED_HANDLER(name, lk, expr, LOCAL_OF(n->a), val_num(n->b->num), h_##name##_k(I, n))  \
-    SHAPED_HANDLER(name, gk, expr, GLOBAL_OF(n->a), val_num(n->b->num), h_##name##_k(I, n)) \
-    SHAPED_HANDLER(name, ek, expr, EVAL(n->a), val_num(n->b->num), binop_obj(I, n, a))      \
-    SHAPED_HANDLER(name, ll, expr, LOCAL_OF(n->a), LOCAL_OF(n->b), h_##name(I, n))          \
-    SHAPED_HANDLER(name, le, expr, LOCAL_OF(n->a), EVAL(n->b), h_##name(I, n))              \
-    SHAPED_HANDLER(name, ge, expr, GLOBAL_OF(n->a), EVAL(n->b), h_##name(I, n))             \
-    SHAPED_HANDLER(name, ee, expr, EVAL(n->a), EVAL(n->b), binop_obj(I, n, a))
+#define SHAPED_HANDLERS(name, expr)                                                       \
+    NUM_HANDLERS(name, expr)                                                              \
+    LEAF_HANDLER(name, lk, expr, LOCAL_OF, val_num(n->b->num), h_##name##_k(I, n))        \
+    LEAF_HANDLER(name, gk, expr, GLOBAL_OF, val_num(n->b->num), h_##name##_k(I, n))       \
+    LEAF_HANDLER(name, ll, expr, LOCAL_OF, LOCAL_OF(n->b), h_##name(I, n))                \
+    LEAF_HANDLER(name, le, expr, LOCAL_OF, EVAL(n->b), h_##name(I, n))                    \
+    LEAF_HANDLER(name, ge, expr, GLOBAL_OF, EVAL(n->b), h_##name(I, n))                   \
+    EXPR_HANDLER(name, ek, expr, val_num(n->b->num))                                      \
+    EXPR_HANDLER(name, ee, expr, EVAL(n->b))
 
 SHAPED_HANDLERS(add, val_num(x + y))
 SHAPED_HANDLERS(sub, val_num(x - y))
@@ -804,6 +828,92 @@ static EvalFn ident_handler(const Ast *n)
     }
 }
 
+/* {====== Arithmetic trees ======}
+ * An expression made only of + - * / % over number literals, locals and
+ * globals, with at least two operators (s + i * 2 % 7), is computed by one
+ * function on doubles, without a handler call and a Value per node. The
+ * operations and their order are those of the node handlers, so the result
+ * is the same number; anything else (a variable that is not a number, a
+ * division by zero) is left to the node handlers, which raise or take the
+ * general path (the leaves have no side effects, so reading them again is
+ * harmless). */
+
+/* The number of operators of such a tree, or -1 if n is not one. */
+static int arith_ops(const Ast *n)
+{
+    if (n->kind == AST_NUM)
+        return 0;
+    if (n->kind == AST_IDENT)
+        return n->scope == SC_LOCAL || n->scope == SC_GLOBAL ? 0 : -1;
+    if (n->kind != AST_BINARY ||
+        !(n->op == '+' || n->op == '-' || n->op == '*' || n->op == '/' || n->op == '%'))
+        return -1;
+    int a = arith_ops(n->a), b = arith_ops(n->b);
+    return a < 0 || b < 0 ? -1 : a + b + 1;
+}
+
+static double arith(Interp *I, const Ast *n, bool *bad);
+
+/* A leaf in place, an operator by a call. */
+static inline double arith_of(Interp *I, const Ast *c, bool *bad)
+{
+    if (c->kind == AST_NUM)
+        return c->num;
+    if (c->kind == AST_IDENT) {
+        const Value *p = c->scope == SC_LOCAL ? &LOCAL_OF(c) : &GLOBAL_OF(c);
+        if (p->type != VAL_NUM)
+            *bad = true;
+        return num_bits(p->as.bits);
+    }
+    return arith(I, c, bad);
+}
+
+/* An operator node of an arithmetic tree. */
+static double arith(Interp *I, const Ast *n, bool *bad)
+{
+    double x = arith_of(I, n->a, bad), y = arith_of(I, n->b, bad);
+    switch (n->op) {
+    case '+': return x + y;
+    case '-': return x - y;
+    case '*': return x * y;
+    case '/':
+        if (y == 0)
+            *bad = true;
+        return y == 0 ? 0 : x / y;
+    default:
+        if (y == 0)
+            *bad = true;
+        return y == 0 ? 0 : x - fast_floor(x / y) * y;
+    }
+}
+
+static EvalFn shaped_handler(const Ast *n);
+
+__attribute__((noinline)) static Value arith_slow(Interp *I, const Ast *n)
+{
+    return shaped_handler(n)(I, n);
+}
+
+static Value h_arith(Interp *I, const Ast *n)
+{
+    bool bad = false;
+    double v = arith(I, n, &bad);
+    return bad ? arith_slow(I, n) : val_num(v);
+}
+
+/* A comparison of two arithmetic trees (or leaves). */
+#define ARITH_CMP(name, cmp)                                              \
+    static Value h_arith_##name(Interp *I, const Ast *n)                  \
+    {                                                                     \
+        bool bad = false;                                                 \
+        double x = arith_of(I, n->a, &bad), y = arith_of(I, n->b, &bad);  \
+        return bad ? arith_slow(I, n) : val_bool(x cmp y);                \
+    }
+ARITH_CMP(lt, <)
+ARITH_CMP(le, <=)
+ARITH_CMP(gt, >)
+ARITH_CMP(ge, >=)
+
 /* The shape of an operand for the shaped handlers: 'l' local, 'g' global,
  * 'k' number literal, 'e' an expression that is none of these and no other
  * leaf, 'x' anything else (constants, builtins as values). */
@@ -830,6 +940,23 @@ static char operand_shape(const Ast *c)
                               : h_##name)
 
 static EvalFn binary_handler(const Ast *n)
+{
+    int ka = arith_ops(n->a), kb = arith_ops(n->b);
+    if (ka >= 0 && kb >= 0 && ka + kb >= 1) {
+        switch (n->op) {
+        case '+': case '-': case '*': case '/': case '%': return h_arith;
+        case '<': return h_arith_lt;
+        case OP_LE: return h_arith_le;
+        case '>': return h_arith_gt;
+        case OP_GE: return h_arith_ge;
+        default: break;
+        }
+    }
+    return shaped_handler(n);
+}
+
+/* The node handler of a binary expression, by operator and operand shapes. */
+static EvalFn shaped_handler(const Ast *n)
 {
     char sa = operand_shape(n->a), sb = operand_shape(n->b);
     switch (n->op) {
@@ -1010,12 +1137,20 @@ static int loop_numbers(Interp *I, const Ast *n, double a, double b, double s)
     if (isnan(a) || isnan(b))
         rt_error(I, n->a, "range bounds must not be nan");
     int st = EV_NORMAL;
+    /* a body of one statement runs without its block's handler */
+    const Ast *one = n->b->kind == AST_BLOCK && n->b->nitems == 1 ? n->b->items[0] : NULL;
     for (double k = 0;; k++) {
         double x = a + k * s;
         if (s > 0 ? !(x < b) : !(x > b))
             break;
         *local(I, n->slot) = val_num(x);
-        st = EXEC(n->b);
+        if (one) {
+            I->cur_stmt = one;
+            step(I);
+            st = EXEC(one);
+        } else {
+            st = EXEC(n->b);
+        }
         if (loop_tail(I, &st))
             return st;
     }
@@ -1184,36 +1319,70 @@ static int x_fn(Interp *I, const Ast *n) { exec_fn(I, n); return EV_NORMAL; }
 static int x_break(Interp *I, const Ast *n) { (void)I; (void)n; return EV_BREAK; }
 static int x_continue(Interp *I, const Ast *n) { (void)I; (void)n; return EV_CONTINUE; }
 
+/* The value of an assignment's right-hand side: an arithmetic tree is
+ * computed in place (no handler call), anything else by its handler. */
+static inline Value rhs_value(Interp *I, const Ast *e)
+{
+    if (e->run == (void (*)(void))h_arith) {
+        bool bad = false;
+        double v = arith(I, e, &bad);
+        if (!bad)
+            return val_num(v);
+    }
+    return EVAL(e);
+}
+
 static int x_assign_local(Interp *I, const Ast *n)
 {
-    Value v = EVAL(n->b);
+    Value v = rhs_value(I, n->b);
     *local(I, n->a->slot) = v;
     return EV_NORMAL;
 }
 
 static int x_assign_global(Interp *I, const Ast *n)
 {
-    I->globals[n->a->slot].value = EVAL(n->b);
+    Value v = rhs_value(I, n->b);
+    I->globals[n->a->slot].value = v;
     return EV_NORMAL;
 }
 
-/* x += e and friends on a local holding a number */
-static int x_compound_local(Interp *I, const Ast *n)
+/* x op= v where x (at *slot, re-read after v: evaluating v may move the
+ * stack) held something: the general path, which raises on bad operands. */
+__attribute__((noinline)) static void compound_slow(Interp *I, const Ast *n, Value v,
+                                                    Value *(*slot)(Interp *, const Ast *))
 {
-    Value v = EVAL(n->b);
-    Value *p = local(I, n->a->slot);
-    if (p->type != VAL_NUM || v.type != VAL_NUM) {
-        interp_push(I, v);
-        Value old = *local(I, n->a->slot);
-        interp_popn(I, 1);
-        if (old.type == VAL_UNDEF)
-            unset(I, n->a);
-        *local(I, n->a->slot) = binop_slow(I, n, compound_op(n->op), old, v);
-        return EV_NORMAL;
-    }
-    *p = num_binop(I, n, compound_op(n->op), p->as.num, v.as.num);
-    return EV_NORMAL;
+    interp_push(I, v);
+    Value old = *slot(I, n->a);
+    interp_popn(I, 1);
+    if (old.type == VAL_UNDEF)
+        unset(I, n->a);
+    *slot(I, n->a) = binop_slow(I, n, compound_op(n->op), old, v);
 }
+
+static Value *slot_local(Interp *I, const Ast *t) { return local(I, t->slot); }
+static Value *slot_global(Interp *I, const Ast *t) { return &I->globals[t->slot].value; }
+
+/* x += e and friends on a local or a global holding a number */
+#define COMPOUND_HANDLER(where)                                             \
+    static int x_compound_##where(Interp *I, const Ast *n)                  \
+    {                                                                       \
+        Value v = rhs_value(I, n->b);                                       \
+        Value *p = slot_##where(I, n->a);                                   \
+        if (p->type != VAL_NUM || v.type != VAL_NUM) {                      \
+            compound_slow(I, n, v, slot_##where);                           \
+            return EV_NORMAL;                                               \
+        }                                                                   \
+        double x = num_bits(p->as.bits), y = num_bits(v.as.bits);           \
+        switch (n->op) {                                                    \
+        case OP_ADD_ASSIGN: *p = val_num(x + y); break;                     \
+        case OP_SUB_ASSIGN: *p = val_num(x - y); break;                     \
+        case OP_MUL_ASSIGN: *p = val_num(x * y); break;                     \
+        default: *p = num_binop(I, n, compound_op(n->op), x, y); break;     \
+        }                                                                   \
+        return EV_NORMAL;                                                   \
+    }
+COMPOUND_HANDLER(local)
+COMPOUND_HANDLER(global)
 
 static int x_incdec_local(Interp *I, const Ast *n)
 {
@@ -1259,7 +1428,8 @@ static ExecFn assign_handler(const Ast *n)
         return x_assign;
     if (n->op == '=')
         return t->scope == SC_LOCAL ? x_assign_local : x_assign_global;
-    return t->scope == SC_LOCAL ? x_compound_local : x_assign;
+    return t->scope == SC_LOCAL ? x_compound_local : t->scope == SC_GLOBAL ? x_compound_global
+                                                                            : x_assign;
 }
 
 static ExecFn stmt_handler(const Ast *n)
