@@ -46,8 +46,12 @@ typedef struct BiParam {
     Value dval;
 } BiParam;
 
+/* A builtin's parsed signature. Signatures are parsed on the first call of
+ * each builtin (most runs use a few of the hundreds), not at start-up. */
 typedef struct BiSpec {
     const Builtin *bi;
+    bool parsed;       /* the fields below are filled in */
+    char *sig;         /* owned copy of bi->sig, cut into the parameters' strings */
     BiParam *params;
     int n;
     bool variadic;
@@ -61,7 +65,6 @@ typedef struct BiRegistry {
     const BiConst **c_hash;
     const BiSpec **p_hash;     /* open addressing by the Builtin's address (calls) */
     int hash_size;             /* power of two */
-    char *sigbuf;              /* copies of signatures, cut into names */
     BiConst *bgi;              /* every BGI constant by name (from runtime/bgi/bgi.c) */
 } BiRegistry;
 
@@ -210,13 +213,17 @@ static int split_sig(char *s, char **parts, int max)
     return n;
 }
 
-static void parse_spec(Interp *I, BiSpec *sp, const Builtin *bi, char **buf)
+/* Parse sp's signature (first call of the builtin). Raises when out of
+ * memory. */
+static void parse_spec(Interp *I, BiSpec *sp)
 {
-    sp->bi = bi;
+    const Builtin *bi = sp->bi;
     size_t len = strlen(bi->sig);
-    char *s = *buf;
+    char *s = malloc(len + 1);
+    if (!s)
+        interp_raise(I, 70, NULL, "out of memory");
     memcpy(s, bi->sig, len + 1);
-    *buf += len + 1;
+    sp->sig = s;
     char *parts[BI_MAXPARAMS + 2];
     int n = split_sig(s, parts, BI_MAXPARAMS + 2);
     if (n && strncmp(parts[n - 1], "{}", 2) == 0) {
@@ -228,9 +235,12 @@ static void parse_spec(Interp *I, BiSpec *sp, const Builtin *bi, char **buf)
         n--;
     }
     sp->params = calloc((size_t)(n ? n : 1), sizeof(BiParam));
+    if (!sp->params)
+        interp_raise(I, 70, NULL, "out of memory");
     sp->n = n;
-    for (int i = 0; i < n && sp->params; i++)
+    for (int i = 0; i < n; i++)
         parse_param(I, &sp->params[i], parts[i]);
+    sp->parsed = true;
 }
 
 /* {====== Domains ======} */
@@ -287,10 +297,10 @@ void bi_registry_init(Interp *I)
     BiRegistry *r = calloc(1, sizeof *r);
     if (!r)
         return;
-    size_t nfn = 0, nconst = 0, siglen = 0;
+    size_t nfn = 0, nconst = 0;
     for (const BiDomain *d = domains; d->name; d++) {
-        for (const Builtin *b = d->fns; b->name; b++, nfn++)
-            siglen += strlen(b->sig) + 1;
+        for (const Builtin *b = d->fns; b->name; b++)
+            nfn++;
         for (const BiConst *c = d->consts; c->name; c++)
             nconst++;
     }
@@ -302,8 +312,7 @@ void bi_registry_init(Interp *I)
     r->fn_hash = calloc((size_t)r->hash_size, sizeof(void *));
     r->c_hash = calloc((size_t)r->hash_size, sizeof(void *));
     r->p_hash = calloc((size_t)r->hash_size, sizeof(void *));
-    r->sigbuf = malloc(siglen + 1);
-    if (!r->specs || !r->fn_hash || !r->c_hash || !r->p_hash || !r->sigbuf) {
+    if (!r->specs || !r->fn_hash || !r->c_hash || !r->p_hash) {
         I->reg = r;
         bi_registry_free(I);
         return;
@@ -313,11 +322,10 @@ void bi_registry_init(Interp *I)
         for (const BiConst *c = d->consts; c->name; c++)
             hash_put((void **)r->c_hash, r->hash_size, c->name, (void *)c, const_key);
     add_bgi_constants(r);
-    char *buf = r->sigbuf;
     for (const BiDomain *d = domains; d->name; d++)
         for (const Builtin *b = d->fns; b->name; b++) {
             BiSpec *sp = &r->specs[r->nspecs++];
-            parse_spec(I, sp, b, &buf);
+            sp->bi = b;
             hash_put((void **)r->fn_hash, r->hash_size, b->name, sp, spec_key);
             ptr_put(r, sp);
         }
@@ -328,13 +336,14 @@ void bi_registry_free(Interp *I)
     BiRegistry *r = I->reg;
     if (!r)
         return;
-    for (int i = 0; r->specs && i < r->nspecs; i++)
+    for (int i = 0; r->specs && i < r->nspecs; i++) {
         free(r->specs[i].params);
+        free(r->specs[i].sig);
+    }
     free(r->specs);
     free(r->fn_hash);
     free(r->c_hash);
     free(r->p_hash);
-    free(r->sigbuf);
     free(r->bgi);
     free(r);
     I->reg = NULL;
@@ -347,7 +356,10 @@ static const BiSpec *spec_by_ptr(Interp *I, const Builtin *bi)
     uint32_t i = ptr_hash(bi) & (uint32_t)(r->hash_size - 1);
     while (r->p_hash[i]->bi != bi)
         i = (i + 1) & (uint32_t)(r->hash_size - 1);
-    return r->p_hash[i];
+    BiSpec *sp = (BiSpec *)r->p_hash[i]; /* the registry owns it; only parsing writes */
+    if (!sp->parsed)
+        parse_spec(I, sp);
+    return sp;
 }
 
 static const BiSpec *spec_of(Interp *I, const char *name)
@@ -433,6 +445,8 @@ void bi_error(Interp *I, const char *fmt, ...)
 
 double bi_to_int(double x)
 {
+    if (x > -4.5e15 && x < 4.5e15 && (double)(int64_t)x == x)
+        return x; /* already whole (the usual case): what the rounding below gives */
     double r = round(x);
     if (fabs(x - r) < 1e-9)
         return r;
@@ -610,6 +624,49 @@ static void fill_and_check(Interp *I, const BiSpec *sp, BiArgs *a)
     }
 }
 
+/* The common call: every argument positional and within the signature.
+ * Places and checks them (numbers and colours where they fit are accepted
+ * in line, the rest by check_type) and fills the defaults; false, with
+ * nothing changed, when place_args has to do it. */
+static bool place_positional(Interp *I, const BiSpec *sp, BiArgs *a, Value *args,
+                             const Ast **nodes, int nargs)
+{
+    if (nargs > sp->n)
+        return false;
+    for (int i = 0; i < nargs; i++)
+        if (nodes && nodes[i]->kind == AST_NAMED)
+            return false;
+    for (int i = 0; i < nargs; i++) {
+        const BiParam *p = &sp->params[i];
+        Value *v = &a->v[i];
+        *v = args[i];
+        a->given[i] = true;
+        a->node[i] = nodes ? nodes[i] : NULL;
+        if (v->type == VAL_NUM && (p->types & T_NUM))
+            continue;
+        if (v->type == VAL_NUM && (p->types & T_INT) && v->as.num == v->as.num) {
+            v->as.num = bi_to_int(v->as.num);
+            continue;
+        }
+        if (v->type == VAL_COLOR && (p->types & T_COLOR))
+            continue;
+        check_type(I, a, i, p);
+    }
+    for (int i = nargs; i < sp->n; i++) {
+        const BiParam *p = &sp->params[i];
+        if (p->flags & PF_DEFAULT)
+            a->v[i] = default_value(I, p);
+        else if (p->flags & PF_OPTIONAL)
+            a->v[i] = val_nil();
+        else {
+            char want[160];
+            type_list(want, sizeof want, p->types);
+            bi_arg_error(I, a, i, "%s expected, got no value", want);
+        }
+    }
+    return true;
+}
+
 Value bi_call(Interp *I, const Builtin *bi, const Ast *call, Value *args, const Ast **nodes,
               int nargs, const Ast *block)
 {
@@ -631,8 +688,10 @@ Value bi_call(Interp *I, const Builtin *bi, const Ast *call, Value *args, const 
         interp_raise(I, 70, block, "'%s' does not take a { ... } block", bi->name);
     if (!block && sp->block == 2)
         interp_raise(I, 70, call, "'%s' needs a { ... } block after the call", bi->name);
-    place_args(I, sp, &a, args, nodes, nargs);
-    fill_and_check(I, sp, &a);
+    if (!place_positional(I, sp, &a, args, nodes, nargs)) {
+        place_args(I, sp, &a, args, nodes, nargs);
+        fill_and_check(I, sp, &a);
+    }
     Value r = bi->fn(I, &a);
     I->cur_call = old_call;
     I->cur_bi = old_bi;

@@ -35,8 +35,12 @@ static int round_pt(const BgiState *st, double x, double y, int *X, int *Y)
 {
     double dx, dy;
     bgi_to_device(st, x, y, &dx, &dy);
-    dx = floor(dx + 0.5);
-    dy = floor(dy + 0.5);
+    if (!(fabs(dx) < 4e15 && fabs(dy) < 4e15))
+        return 0; /* far out (or nan): floor would give the same answer below */
+    /* floor(v + 0.5) without a libm call (exact below 2^52) */
+    double fx = (double)(int64_t)(dx + 0.5), fy = (double)(int64_t)(dy + 0.5);
+    dx = fx > dx + 0.5 ? fx - 1 : fx;
+    dy = fy > dy + 0.5 ? fy - 1 : fy;
     if (!(fabs(dx) < EXACT_LIMIT && fabs(dy) < EXACT_LIMIT))
         return 0;
     *X = (int)dx;
