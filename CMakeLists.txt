@@ -49,10 +49,36 @@ file(GLOB_RECURSE GFX_RUNTIME_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/
 add_library(gfx_runtime STATIC ${GFX_RUNTIME_SRC})
 target_include_directories(gfx_runtime PUBLIC ${CMAKE_SOURCE_DIR}/runtime)
 target_compile_options(gfx_runtime PRIVATE ${GFX_WARN})
-target_link_libraries(gfx_runtime PUBLIC PNG::PNG ZLIB::ZLIB GIF::GIF JPEG::JPEG
-                      Freetype::Freetype m)
+# Start-up: with the image, font and line-editing libraries linked
+# statically the dynamic loader maps only libc and libm; as shared libraries
+# (14 with their dependencies) they took about half of an empty run's time
+# (bench/lang). The archives come with the same Debian -dev packages.
+option(GFX_STATIC_DEPS "Link libpng, zlib, giflib, libjpeg, FreeType, libdeflate, libedit statically" ON)
+set(GFX_STATIC_RUNTIME_LIBS "")
+set(GFX_STATIC_EDIT_LIBS "")
+if(GFX_STATIC_DEPS)
+  foreach(lib freetype png16 brotlidec brotlicommon z gif jpeg deflate edit tinfo bsd md)
+    find_library(GFX_A_${lib} NAMES lib${lib}.a)
+  endforeach()
+  if(GFX_A_freetype AND GFX_A_png16 AND GFX_A_brotlidec AND GFX_A_brotlicommon AND GFX_A_z AND
+     GFX_A_gif AND GFX_A_jpeg AND GFX_A_deflate)
+    set(GFX_STATIC_RUNTIME_LIBS ${GFX_A_freetype} ${GFX_A_png16} ${GFX_A_brotlidec}
+        ${GFX_A_brotlicommon} ${GFX_A_z} ${GFX_A_gif} ${GFX_A_jpeg} ${GFX_A_deflate})
+  endif()
+  if(GFX_A_edit AND GFX_A_tinfo AND GFX_A_bsd AND GFX_A_md)
+    set(GFX_STATIC_EDIT_LIBS ${GFX_A_edit} ${GFX_A_tinfo} ${GFX_A_bsd} ${GFX_A_md})
+  endif()
+endif()
 target_include_directories(gfx_runtime PRIVATE ${DEFLATE_INCLUDE_DIR})
-target_link_libraries(gfx_runtime PUBLIC ${DEFLATE_LIBRARY})
+if(GFX_STATIC_RUNTIME_LIBS)
+  target_include_directories(gfx_runtime PUBLIC ${PNG_INCLUDE_DIRS} ${ZLIB_INCLUDE_DIRS}
+                             ${GIF_INCLUDE_DIRS} ${JPEG_INCLUDE_DIRS} ${FREETYPE_INCLUDE_DIRS})
+  target_link_libraries(gfx_runtime PUBLIC ${GFX_STATIC_RUNTIME_LIBS} m)
+else()
+  target_link_libraries(gfx_runtime PUBLIC PNG::PNG ZLIB::ZLIB GIF::GIF JPEG::JPEG
+                        Freetype::Freetype m)
+  target_link_libraries(gfx_runtime PUBLIC ${DEFLATE_LIBRARY})
+endif()
 target_compile_definitions(gfx_runtime PRIVATE
   GFX_DEFAULT_FONT_DIR="/usr/share/fonts/truetype/dejavu")
 
@@ -90,7 +116,11 @@ target_link_libraries(gfx_interp PUBLIC gfx_grammar gfx_runtime Threads::Threads
 if(EDIT_LIBRARY AND EDIT_INCLUDE_DIR)
   target_compile_definitions(gfx_interp PRIVATE GFX_HAVE_EDITLINE=1)
   target_include_directories(gfx_interp PRIVATE ${EDIT_INCLUDE_DIR})
-  target_link_libraries(gfx_interp PUBLIC ${EDIT_LIBRARY})
+  if(GFX_STATIC_EDIT_LIBS)
+    target_link_libraries(gfx_interp PUBLIC ${GFX_STATIC_EDIT_LIBS})
+  else()
+    target_link_libraries(gfx_interp PUBLIC ${EDIT_LIBRARY})
+  endif()
 endif()
 
 add_executable(gfxlab ${CMAKE_SOURCE_DIR}/interp/main.c)
