@@ -3,7 +3,11 @@
 #include "d2.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 D2Pen d2_pen(const RsPaint *p)
 {
@@ -34,36 +38,55 @@ int d2_check_coords(RsCtx *ctx, const double *xy, int n)
     return RS_OK;
 }
 
-/* COPY of an opaque paint over pixels x0..x1 of row y, already clipped:
- * 16-byte stores, the index plane by memset (the hot loop of every fill). */
-static void span_copy(RsCanvas *c, int x0, int x1, int y, const RsPaint *p)
+/* n pixels of colour v at d, in 16-byte stores (SSE2 on x86-64, else
+ * 8-byte ones): a fill's inner loop, where memcpy from a prepared row and
+ * glibc's memset cost more than the pixels on the short spans of shapes. */
+static inline void store_px(uint8_t *d, size_t n, uint32_t v)
 {
-    uint8_t *d = rs_px(c->img, x0, y);
-    size_t n = (size_t)(x1 - x0 + 1), i = 0;
-    uint32_t v, q[4];
-    memcpy(&v, p->rgba, 4);
-    q[0] = q[1] = q[2] = q[3] = v;
-    for (; i + 4 <= n; i += 4)
-        memcpy(d + 4 * i, q, 16);
+    size_t i = 0;
+#if defined(__SSE2__)
+    __m128i q = _mm_set1_epi32((int)v);
+    for (; i + 8 <= n; i += 8) {
+        _mm_storeu_si128((__m128i *)(void *)(d + 4 * i), q);
+        _mm_storeu_si128((__m128i *)(void *)(d + 4 * i + 16), q);
+    }
+    if (i + 4 <= n) {
+        _mm_storeu_si128((__m128i *)(void *)(d + 4 * i), q);
+        i += 4;
+    }
+#else
+    uint64_t q = (uint64_t)v << 32 | v;
+    for (; i + 2 <= n; i += 2)
+        memcpy(d + 4 * i, &q, 8);
+#endif
     for (; i < n; i++)
         memcpy(d + 4 * i, &v, 4);
-    if (c->index)
-        memset(c->index + (size_t)y * c->index_stride + x0, p->index, n);
 }
 
-enum { ROW_PX = 256 };
-
-/* span_copy from a prepared row of ROW_PX pixels of the colour: memcpy
- * moves it in wide stores (the solid polygon fill's inner loop). */
-static void span_copy_row(RsCanvas *c, int x0, int x1, int y, const RsPaint *p,
-                          const uint32_t *row)
+/* n bytes of the index plane: memset only for long runs. */
+static inline void store_index(uint8_t *d, size_t n, uint8_t v)
 {
-    uint8_t *d = rs_px(c->img, x0, y);
+    if (n >= 64) {
+        memset(d, v, n);
+        return;
+    }
+    size_t i = 0;
+    uint64_t q = 0x0101010101010101ull * v;
+    for (; i + 8 <= n; i += 8)
+        memcpy(d + i, &q, 8);
+    for (; i < n; i++)
+        d[i] = v;
+}
+
+/* COPY of an opaque paint over pixels x0..x1 of row y, already clipped. */
+static void span_copy(RsCanvas *c, int x0, int x1, int y, const RsPaint *p)
+{
     size_t n = (size_t)(x1 - x0 + 1);
-    for (size_t i = 0; i < n; i += ROW_PX)
-        memcpy(d + 4 * i, row, 4 * (n - i < ROW_PX ? n - i : ROW_PX));
+    uint32_t v;
+    memcpy(&v, p->rgba, 4);
+    store_px(rs_px(c->img, x0, y), n, v);
     if (c->index)
-        memset(c->index + (size_t)y * c->index_stride + x0, p->index, n);
+        store_index(c->index + (size_t)y * c->index_stride + x0, n, p->index);
 }
 
 /* Write a clipped run with one paint. */
@@ -377,7 +400,7 @@ static int ceil_clamp(double x, int lo, int hi)
 
 /* Fill the spans of one scanline: pixels whose centre is in [xa, xb). */
 static void scan_spans(RsCanvas *c, const Scan *s, int m, D2Rule rule, int y, const D2Fill *f,
-                       const uint32_t *solid)
+                       bool solid)
 {
     int lo = c->cx0, hi = c->cx1 + 1, wind = 0;
     for (int i = 0; i + 1 < m; i += rule == D2_EVENODD ? 2 : 1) {
@@ -390,7 +413,7 @@ static void scan_spans(RsCanvas *c, const Scan *s, int m, D2Rule rule, int y, co
         if (a > b)
             continue;
         if (solid)
-            span_copy_row(c, a, b, y, &f->fg, solid); /* clipped already */
+            span_copy(c, a, b, y, &f->fg); /* clipped already */
         else
             fill_span(c, a, b, y, f);
     }
@@ -419,14 +442,9 @@ int d2_fill_polys(RsCtx *ctx, RsCanvas *c, const double *xy, const int *counts, 
         while (next < s.ne && s.e[next].y1 <= y0)
             next++;
         uint64_t work = 0;
-        uint32_t row[ROW_PX], *solid = f->fg.op == RS_OP_COPY ? row : NULL;
+        bool solid = f->fg.op == RS_OP_COPY;
         for (int k = 0; k < 8; k++)
-            solid = f->pat[k] == 0xFF ? solid : NULL;
-        if (solid) {
-            memcpy(&row[0], f->fg.rgba, 4);
-            for (int k = 1; k < ROW_PX; k++)
-                row[k] = row[0];
-        }
+            solid = solid && f->pat[k] == 0xFF;
         for (int y = y0; y <= y1 && st == RS_OK; y++) {
             int m = scan_row(&s, y, &next);
             scan_spans(c, &s, m, rule, y, f, solid);
