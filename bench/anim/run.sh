@@ -2,7 +2,8 @@
 # End-to-end GIF benchmark through the language (see README.md): the
 # 120-frame 320x240 animation of spin120.gfx rendered and encoded by
 # gfxlab, against ImageMagick building a GIF from the same frames as PNGs
-# and gifsicle -O3 optimizing unoptimized GIFs of them. One run.
+# and gifsicle -O3 optimizing unoptimized GIFs of them. The two timed sides
+# alternate ROUNDS times (environment, default 3).
 # Usage: sh bench/anim/run.sh [OUTDIR]   (GFX=path/to/gfxlab, default build/gfxlab)
 set -e
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -13,11 +14,15 @@ now() { date +%s.%N; }
 ms() { echo "$1 $2" | awk '{printf "%.0f", ($2 - $1) * 1000}'; }
 size() { wc -c < "$1" | tr -d ' '; }
 
-t0=$(now); "$GFX" -q -o "$OUT" "$HERE/spin120.gfx"; t1=$(now)
-ours_ms=$(ms "$t0" "$t1")
 "$GFX" -q -o "$OUT" -D png_frames=true "$HERE/spin120.gfx"   # the same frames as PNGs
-t0=$(now); convert -delay 4 -loop 0 "$OUT"/frames/frame_*.png "$OUT/im.gif"; t1=$(now)
-im_ms=$(ms "$t0" "$t1")
+# ours and ImageMagick in turn, ROUNDS times: medians, and the median of the
+# per-round ratios (bench/pair.c)
+cc -O2 -o "$OUT/pair" "$HERE/../pair.c"
+"$OUT/pair" -n "${ROUNDS:-3}" -w 0 -T anim ours="$GFX -q -o $OUT $HERE/spin120.gfx" \
+    im="sh -c 'convert -delay 4 -loop 0 $OUT/frames/frame_*.png $OUT/im.gif'" | tee "$OUT/pair.txt"
+ours_ms=$(awk '$1 == "@" && $3 == "ours" {printf "%.0f", $4}' "$OUT/pair.txt")
+im_ms=$(awk '$1 == "@" && $3 == "im" {printf "%.0f", $4}' "$OUT/pair.txt")
+ratio=$(awk '$1 == "@" && $3 == "im" {printf "%.3f", $7}' "$OUT/pair.txt")
 gifsicle -w -O3 "$OUT/im.gif" -o "$OUT/im_O3.gif"
 # (b): the same pixels as ours, every frame whole, then optimized by gifsicle
 gifsicle -w --unoptimize "$OUT/ours.gif" -o "$OUT/full.gif"
@@ -46,6 +51,6 @@ printf '%-44s %10s %9s\n' "gifsicle -O3 on (a)" "$(size "$OUT/im_O3.gif")" "-"
 printf '%-44s %10s %9s\n' "(b) our pixels, full frames (--unoptimize)" "$(size "$OUT/full.gif")" "-"
 printf '%-44s %10s %9s\n' "gifsicle -O3 on (b)" "$(size "$OUT/full_O3.gif")" "$gs_ms"
 awk -v o="$(size "$OUT/ours.gif")" -v a="$(size "$OUT/im_O3.gif")" -v b="$(size "$OUT/full_O3.gif")" \
-    -v to="$ours_ms" -v ti="$im_ms" 'BEGIN {
+    -v r="$ratio" 'BEGIN {
     printf "size ours / gifsicle -O3 (a): %.3f   ours / gifsicle -O3 (b): %.3f\n", o / a, o / b
-    printf "time ours / ImageMagick: %.3f\n", to / ti }'
+    printf "time ours / ImageMagick: %s (median of the per-round ratios)\n", r }'

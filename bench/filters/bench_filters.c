@@ -15,8 +15,9 @@
  *          MAGICK_THREAD_LIMIT=1) minus the same command without OP;
  *   vips   `vips OP big.v out.v ...` with VIPS_CONCURRENCY=1 minus
  *          `vips copy big.v out.v`;
- *   the anchor's runs alternate with its baseline's, row by row.
- * Every measurement is the minimum of RUNS runs (default 3) of the whole
+ *   each anchor run follows a run of its baseline.
+ * Each round runs ours, then IM, then vips; the ratios are the medians of
+ * the per-round ratios over RUNS rounds (default 3) of the whole
  * process (anchors) or of the call (ours). The anchors read and write their
  * uncompressed formats, so the subtraction removes start-up and I/O. */
 #include "image/adjust.h"
@@ -98,24 +99,30 @@ static double time_cmd(const char *cmd, int runs)
     return best;
 }
 
-/* The anchor's own time for cmd: its runs alternate with runs of the
- * baseline command (so that a change of load hits both), and the minimum of
- * the baseline is subtracted from the minimum of cmd. -1 if either failed;
- * 0.1 if the difference is lost in the baseline's noise. */
-static double time_anchor(const char *cmd, const char *base, int runs)
+/* One run of the anchor's cmd right after one of its baseline: the
+ * difference in CPU ms (0.1 when lost in the baseline's noise), -1 on
+ * failure. */
+static double anchor_once(const char *cmd, const char *base)
 {
     char b1[1024], b2[1024], *a1[32], *a2[32];
     split(cmd, b1, sizeof b1, a1);
     split(base, b2, sizeof b2, a2);
-    double best = -1, bbest = -1;
-    for (int r = 0; r < runs; r++) {
-        double tb = run_cmd(a2), t = run_cmd(a1);
-        if (t < 0 || tb < 0)
-            return -1;
-        best = best < 0 || t < best ? t : best;
-        bbest = bbest < 0 || tb < bbest ? tb : bbest;
-    }
-    return best - bbest > 0.1 ? best - bbest : 0.1;
+    double tb = run_cmd(a2), t = run_cmd(a1);
+    if (t < 0 || tb < 0)
+        return -1;
+    return t - tb > 0.1 ? t - tb : 0.1;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
 /* {====== Our side ======} */
@@ -171,17 +178,11 @@ static double ours_once(RsCtx *ctx, RsImage *img, Op op)
     return t;
 }
 
-static double ours(RsCtx *ctx, const RsImage *src, RsImage *work, Op op, int runs)
+/* One run of op on a fresh copy of src. */
+static double ours(RsCtx *ctx, const RsImage *src, RsImage *work, Op op)
 {
-    double best = -1;
-    for (int r = 0; r < runs; r++) {
-        memcpy(work->px, src->px, src->stride * (size_t)src->h);
-        double t = ours_once(ctx, work, op);
-        if (t < 0)
-            return -1;
-        best = best < 0 || t < best ? t : best;
-    }
-    return best;
+    memcpy(work->px, src->px, src->stride * (size_t)src->h);
+    return ours_once(ctx, work, op);
 }
 
 /* {====== Set-up ======} */
@@ -260,22 +261,37 @@ int main(int argc, char **argv)
     snprintf(cmd, sizeof cmd, "%s out.mpc", im);
     double im_base = time_cmd(cmd, runs);
     double vips_base = time_cmd("vips copy big.v out.v", runs);
-    printf("image %dx%d RGBA (anchors: RGB), CPU ms, %d runs each, minimum; one thread\n",
-           src->w, src->h, runs);
-    printf("anchor baselines (start-up + uncompressed I/O, subtracted row by row; here): "
+    printf("image %dx%d RGBA (anchors: RGB), CPU ms, %d rounds (ours, IM, vips in turn), "
+           "medians; one thread\n", src->w, src->h, runs);
+    printf("anchor baselines (start-up + uncompressed I/O, subtracted run by run; here): "
            "IM %.1f ms, vips %.1f ms\n", im_base, vips_base);
     printf("%-27s %9s %9s %9s %8s %8s\n", "operation", "ours ms", "IM ms", "vips ms", "ours/IM",
            "ours/vips");
+    enum { MAXR = 64 };
+    runs = runs < 1 ? 1 : runs > MAXR ? MAXR : runs;
     for (int op = 0; op < OP_N; op++) {
-        double o = ours(&ctx, src, work, (Op)op, runs);
         char base[1024];
         snprintf(cmd, sizeof cmd, "%s %s out.mpc", im, im_cmd[op]);
         snprintf(base, sizeof base, "%s out.mpc", im);
-        double ti = time_anchor(cmd, base, runs);
-        double tv = time_anchor(vips_cmd[op], "vips copy big.v out.v", runs);
-        printf("%-27s %9.1f %9.1f %9.1f", op_names[op], o, ti, tv);
-        print_ratio(o, ti);
-        print_ratio(o, tv);
+        double o[MAXR], ti[MAXR], tv[MAXR], ri[MAXR], rv[MAXR];
+        int ok = 1;
+        for (int r = 0; r < runs && ok; r++) { /* ours, IM, vips, ours, IM, vips, ... */
+            o[r] = ours(&ctx, src, work, (Op)op);
+            ti[r] = anchor_once(cmd, base);
+            tv[r] = anchor_once(vips_cmd[op], "vips copy big.v out.v");
+            ok = o[r] > 0 && ti[r] > 0 && tv[r] > 0;
+            ri[r] = o[r] / ti[r];
+            rv[r] = o[r] / tv[r];
+        }
+        if (!ok) {
+            printf("%-27s failed\n", op_names[op]);
+            continue;
+        }
+        /* the medians of the per-round ratios, beside the medians of the times */
+        printf("%-27s %9.1f %9.1f %9.1f", op_names[op], median(o, runs), median(ti, runs),
+               median(tv, runs));
+        print_ratio(median(ri, runs), 1);
+        print_ratio(median(rv, runs), 1);
         printf("\n");
         fflush(stdout);
     }

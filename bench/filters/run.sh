@@ -22,7 +22,7 @@ cc -O2 -std=c17 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -ffp-contract=off -f
    -I"$R" "$ROOT/bench/filters/bench_filters.c" \
    "$R/core/rs.c" "$R/core/image.c" "$R/core/canvas.c" "$R/codec/png_io.c" "$R/image/resample.c" "$R/image/flt_priv.c" \
    "$R/image/adjust.c" "$R/image/adjust_color.c" "$R/image/adjust_hist.c" "$R/image/filter.c" "$R/image/filter_blur.c" \
-   "$R/image/filter_rank.c" "$R/image/effects.c" "$R/image/distort.c" -lpng -lz -lm -o bench_filters
+   "$R/image/filter_rank.c" "$R/image/effects.c" "$R/image/distort.c" -lpng -ldeflate -lz -lm -o bench_filters
 convert-im6.q16 -version | head -1
 vips --version
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"

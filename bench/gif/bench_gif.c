@@ -220,6 +220,18 @@ static int write_unoptimized(RsCtx *ctx, const char *path, const Frames *fr)
     return EGifCloseFile(g, &err) == GIF_OK ? 0 : -1;
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
 /* Our encoder from the PNG files (decode included), or from memory. */
 static double encode_ours(RsCtx *ctx, const char *dir, const char *out, const Frames *mem)
 {
@@ -274,14 +286,24 @@ int main(int argc, char **argv)
         png_save(&ctx, p, fr.f[i], NULL);
     }
     printf("%d frames %dx%d over a crop of %s\n", N, W, H, argv[2]);
+    /* ours (from the PNGs) and ImageMagick in turn, ROUNDS times (default
+     * 3): the medians, and the median of the per-round ratios */
+    const char *re = getenv("ROUNDS");
+    int rounds = re ? atoi(re) : 3;
+    rounds = rounds < 1 ? 1 : rounds > 16 ? 16 : rounds;
+    double to[16], ti[16], tr[16];
     snprintf(p, sizeof p, "%s/ours.gif", dir);
-    double t_ours = encode_ours(&ctx, dir, p, NULL);
+    snprintf(cmd, sizeof cmd, "convert -delay 4 -loop 0 '%s'/frames/*.png '%s/im.gif'", dir, dir);
+    for (int k = 0; k < rounds; k++) {
+        to[k] = encode_ours(&ctx, dir, p, NULL);
+        ti[k] = run(cmd);
+        tr[k] = to[k] / ti[k];
+    }
+    double t_ours = median(to, rounds), t_im = median(ti, rounds), ratio = median(tr, rounds);
     snprintf(q, sizeof q, "%s/ours_mem.gif", dir);
     double t_mem = encode_ours(&ctx, dir, q, &fr);
     snprintf(cmd, sizeof cmd, "cmp -s '%s' '%s'", p, q);
     int same = run(cmd) >= 0;
-    snprintf(cmd, sizeof cmd, "convert -delay 4 -loop 0 '%s'/frames/*.png '%s/im.gif'", dir, dir);
-    double t_im = run(cmd);
     snprintf(cmd, sizeof cmd, "gifsicle -O3 '%s/im.gif' -o '%s/gs_im.gif'", dir, dir);
     double t_gs_im = run(cmd);
     snprintf(p, sizeof p, "%s/unopt_shared.gif", dir);
@@ -306,8 +328,8 @@ int main(int argc, char **argv)
     snprintf(q, sizeof q, "%s/gs_shared.gif", dir);
     long gsb = fsize(q);
     printf("ratios: size ours/gifsicle-O3(a) %.3f, ours/gifsicle-O3(b) %.3f; "
-           "time ours/ImageMagick %.3f; in-memory and from-PNG outputs %s\n",
-           (double)ours / gsa, (double)ours / gsb, t_ours / t_im,
+           "time ours/ImageMagick %.3f (median of %d rounds); in-memory and from-PNG outputs "
+           "%s\n", (double)ours / gsa, (double)ours / gsb, ratio, rounds,
            same ? "identical" : "DIFFER");
     return 0;
 }

@@ -3,10 +3,11 @@
  *
  * Usage: bench_png OUTDIR [EFFORT...] -- FILE.png...
  *   Writes OUTDIR/lab_flat.png and OUTDIR/lab_aa.png (lab drawings made
- *   here) and benchmarks them with every FILE given. Each tool runs once per
- *   input (one run, as the issue asks); our time covers load + optimize +
- *   write, optipng's its whole process. Our output is decoded again and
- *   compared with the input pixels. */
+ *   here) and benchmarks them with every FILE given. optipng and ours run in
+ *   turn, ROUNDS times (environment, default 3); the times are medians and
+ *   the speed-up is the median of the per-round ratios. Our time covers
+ *   load + optimize + write, optipng's its whole process. Our output is
+ *   decoded again and compared with the input pixels. */
 #include "core/image.h"
 #include "codec/load.h"
 #include "codec/png_io.h"
@@ -83,10 +84,24 @@ static RsImage *lab_drawing(RsCtx *ctx, int aa)
 
 /* {====== Running both sides ======} */
 
+enum { MAX_ROUNDS = 32 };
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
 typedef struct Row {
     const char *name;
     long in, opti, ours;
-    double t_opti, t_ours;
+    double t_opti, t_ours, speedup;
     int same;
     PngOptInfo info;
 } Row;
@@ -122,7 +137,7 @@ static void print_row(const Row *r, int effort)
 {
     printf("%-14s %9ld %9ld %9ld %3d %7.4f %8.2f %8.2f %7.1fx  ct%d/%d f%d z%d/%d/%d n%d %s\n",
            r->name, r->in, r->opti, r->ours, effort, (double)r->ours / (double)r->opti,
-           r->t_opti, r->t_ours, r->t_opti / r->t_ours, r->info.color_type, r->info.bit_depth,
+           r->t_opti, r->t_ours, r->speedup, r->info.color_type, r->info.bit_depth,
            r->info.filter, r->info.zlevel, r->info.zmem, r->info.zstrategy, r->info.trials,
            r->same ? "lossless" : "PIXELS DIFFER");
 }
@@ -141,6 +156,9 @@ int main(int argc, char **argv)
         efforts[ne++] = PNG_OPT_DEFAULT;
     if (a < argc && strcmp(argv[a], "--") == 0)
         a++;
+    const char *re = getenv("ROUNDS");
+    int rounds = re ? atoi(re) : 3;
+    rounds = rounds < 1 ? 1 : rounds > MAX_ROUNDS ? MAX_ROUNDS : rounds;
     RsCtx ctx;
     rs_ctx_init(&ctx);
     char lab[2][1024];
@@ -170,10 +188,21 @@ int main(int argc, char **argv)
         r.in = file_size(ins[i]);
         char out_o[1024], out_u[1024];
         snprintf(out_o, sizeof out_o, "%s/optipng_%s", dir, r.name);
-        run_optipng(ins[i], out_o, &r);
         for (int e = 0; e < ne; e++) {
             snprintf(out_u, sizeof out_u, "%s/ours%d_%s", dir, efforts[e], r.name);
-            run_ours(&ctx, ins[i], out_u, efforts[e], &r);
+            /* optipng and ours in turn, rounds times: the median of the
+             * per-round time ratios (the sizes are the same every round) */
+            double to[MAX_ROUNDS], tu[MAX_ROUNDS], q[MAX_ROUNDS];
+            for (int k = 0; k < rounds; k++) {
+                run_optipng(ins[i], out_o, &r);
+                run_ours(&ctx, ins[i], out_u, efforts[e], &r);
+                to[k] = r.t_opti;
+                tu[k] = r.t_ours;
+                q[k] = r.t_opti / r.t_ours;
+            }
+            r.t_opti = median(to, rounds);
+            r.t_ours = median(tu, rounds);
+            r.speedup = median(q, rounds);
             print_row(&r, efforts[e]);
             if (e == 0) {
                 sum_ratio += (double)r.ours / (double)r.opti;
@@ -184,8 +213,8 @@ int main(int argc, char **argv)
         }
     }
     printf("mean size ratio (ours/optipng, effort %d): %.4f; total time optipng %.2f s, "
-           "ours %.2f s (%.1fx faster)\n",
-           efforts[0], sum_ratio / rows, t_o, t_u, t_o / t_u);
+           "ours %.2f s (%.1fx faster; medians of %d rounds)\n",
+           efforts[0], sum_ratio / rows, t_o, t_u, t_o / t_u, rounds);
     free(ins);
     return 0;
 }

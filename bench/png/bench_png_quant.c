@@ -49,6 +49,18 @@ static double psnr_of(RsCtx *ctx, const RsImage *orig, const char *path)
     return p;
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
 typedef struct Side {
     long bytes;
     double secs, psnr;
@@ -98,6 +110,9 @@ int main(int argc, char **argv)
         return 64;
     }
     const char *dir = argv[1];
+    const char *re = getenv("ROUNDS");
+    int rounds = re ? atoi(re) : 3;
+    rounds = rounds < 1 ? 1 : rounds > 16 ? 16 : rounds;
     RsCtx ctx;
     rs_ctx_init(&ctx);
     printf("%-14s %-22s %9s %8s %8s\n", "input", "tool", "bytes", "PSNR dB", "time s");
@@ -112,10 +127,20 @@ int main(int argc, char **argv)
         snprintf(pq, sizeof pq, "%s/q_pngquant_%s", dir, base);
         snprintf(pqn, sizeof pqn, "%s/q_pngquant_nofs_%s", dir, base);
         Side u0, u2, q, qn;
-        run_ours(&ctx, argv[i], o0, 0, &u0);
-        run_ours(&ctx, argv[i], o2, PNG_OPT_DEFAULT, &u2);
-        run_pngquant(&ctx, argv[i], pq, false, &q);
-        run_pngquant(&ctx, argv[i], pqn, true, &qn);
+        /* the four in turn, ROUNDS times (default 3): median times, and the
+         * time ratio as the median of the per-round ratios */
+        double tu0[16], tu2[16], tq[16], tqn[16], tr[16];
+        for (int k = 0; k < rounds; k++) {
+            run_ours(&ctx, argv[i], o0, 0, &u0);
+            run_ours(&ctx, argv[i], o2, PNG_OPT_DEFAULT, &u2);
+            run_pngquant(&ctx, argv[i], pq, false, &q);
+            run_pngquant(&ctx, argv[i], pqn, true, &qn);
+            tu0[k] = u0.secs, tu2[k] = u2.secs, tq[k] = q.secs, tqn[k] = qn.secs;
+            tr[k] = q.secs / u2.secs;
+        }
+        u0.secs = median(tu0, rounds), u2.secs = median(tu2, rounds);
+        q.secs = median(tq, rounds), qn.secs = median(tqn, rounds);
+        double speed = median(tr, rounds);
         print_side(base, "ours colors:256", &u0);
         print_side(base, "ours + optimize:true", &u2);
         print_side(base, "pngquant 256+optipng", &q);
@@ -124,7 +149,7 @@ int main(int argc, char **argv)
         bool exact = isinf(u2.psnr) && isinf(q.psnr);
         printf("%-14s ours(optimize) vs pngquant: size %.3f, PSNR %+.2f dB, time %.2fx; "
                "vs --nofs: size %.3f, PSNR %+.2f dB%s\n",
-               base, (double)u2.bytes / (double)q.bytes, exact ? 0.0 : dq, q.secs / u2.secs,
+               base, (double)u2.bytes / (double)q.bytes, exact ? 0.0 : dq, speed,
                (double)u2.bytes / (double)qn.bytes, exact ? 0.0 : dn,
                isinf(u2.psnr) ? " (ours lossless)" : "");
         r_size += (double)u2.bytes / (double)q.bytes;

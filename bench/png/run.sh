@@ -13,6 +13,6 @@ make -C "$ROOT/build-bench" -j2 gfx_runtime >/dev/null
 mkdir -p "$OUT"
 cc -O2 -std=c17 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -ffp-contract=off \
    -I"$ROOT/runtime" "$ROOT/bench/png/bench_png.c" "$ROOT/build-bench/libgfx_runtime.a" \
-   -lpng -lz -lgif -ljpeg -lfreetype -lm -o "$OUT/bench_png"
+   -lpng -ldeflate -lz -lgif -ljpeg -lfreetype -lm -o "$OUT/bench_png"
 optipng -v 2>/dev/null | head -1
 "$OUT/bench_png" "$OUT" "$@" -- "$DATA/astronaut.png" "$DATA/coffee.png"

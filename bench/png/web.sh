@@ -21,7 +21,7 @@ mkdir -p "$OUT"
 for prog in bench_png bench_png_quant; do
     cc -O2 -std=c17 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -ffp-contract=off \
        -I"$ROOT/runtime" "$ROOT/bench/png/$prog.c" "$BUILD/libgfx_runtime.a" \
-       -lpng -lz -lgif -ljpeg -lfreetype -lm -o "$OUT/$prog"
+       -lpng -ldeflate -lz -lgif -ljpeg -lfreetype -lm -o "$OUT/$prog"
 done
 echo "$(optipng -v 2>/dev/null | head -1); pngquant $(pngquant --version 2>&1 | head -1); $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
 echo

@@ -120,6 +120,21 @@ static long optimize(const char *in, const char *out)
     return run(cmd) >= 0 ? file_size(out) : -1;
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* The median of v[0..n) (v is not changed). */
+static double median(const double *v, int n)
+{
+    double w[16];
+    memcpy(w, v, sizeof *w * (size_t)n);
+    qsort(w, (size_t)n, sizeof *w, cmp_double);
+    return n % 2 ? w[n / 2] : (w[n / 2 - 1] + w[n / 2]) / 2;
+}
+
 typedef struct Row {
     const char *name;
     double secs, qsecs; /* wall time end to end; of the quantization alone (ours) */
@@ -166,6 +181,13 @@ static int bench_one(RsCtx *ctx, const char *dir, const char *src)
                 {"ours 256, ordered", "ord", QZ_DITHER_ORDERED}};
     Row rows[6];
     char out[1024], outopt[1024], cmd[4096];
+    /* ours and pngquant in turn, ROUNDS times (default 3): the times are
+     * medians and the time ratios the medians of the per-round ratios */
+    const char *re = getenv("ROUNDS");
+    int rounds = re ? atoi(re) : 3;
+    rounds = rounds < 1 ? 1 : rounds > 16 ? 16 : rounds;
+    double t[6][16], q[3][16];
+    for (int k = 0; k < rounds; k++) {
     for (int i = 0; i < 3; i++) {
         snprintf(out, sizeof out, "%s/%s_qz_%s.png", dir, tag, ours[i].tag);
         snprintf(outopt, sizeof outopt, "%s/%s_qz_%s_opt.png", dir, tag, ours[i].tag);
@@ -178,12 +200,13 @@ static int bench_one(RsCtx *ctx, const char *dir, const char *src)
             fprintf(stderr, "quantize failed: %s\n", ctx->err);
             return 1;
         }
-        rows[i].secs = now() - t0;
-        rows[i].qsecs = t2 - t1;
+        t[i][k] = now() - t0;
+        q[i][k] = t2 - t1;
         rs_indexed_free(ctx, ix);
         rs_image_free(ctx, in);
         rows[i].name = ours[i].name;
-        measure(ctx, img, src, out, outopt, &rows[i]);
+        if (k == 0)
+            measure(ctx, img, src, out, outopt, &rows[i]);
     }
     static const struct {
         const char *name, *tag, *args;
@@ -199,23 +222,34 @@ static int bench_one(RsCtx *ctx, const char *dir, const char *src)
         else
             snprintf(cmd, sizeof cmd, "pngquant 256 %s --force --output '%s' '%s'", pq[i].args,
                      out, src);
-        rows[3 + i].secs = run(cmd);
+        t[3 + i][k] = run(cmd);
         rows[3 + i].qsecs = 0;
         rows[3 + i].name = pq[i].name;
-        measure(ctx, img, src, out, outopt, &rows[3 + i]);
+        if (k == 0)
+            measure(ctx, img, src, out, outopt, &rows[3 + i]);
     }
-    for (int i = 0; i < 6; i++)
+    }
+    /* per-round ratios: none/pq, fs/pq, none/nofs, none/pq1, fs/pq1 */
+    static const int pairs[5][2] = {{0, 3}, {1, 3}, {0, 4}, {0, 5}, {1, 5}};
+    double ratio[5], tmp[16];
+    for (int j = 0; j < 5; j++) {
+        for (int k = 0; k < rounds; k++)
+            tmp[k] = t[pairs[j][0]][k] / t[pairs[j][1]][k];
+        ratio[j] = median(tmp, rounds);
+    }
+    for (int i = 0; i < 6; i++) {
+        rows[i].secs = median(t[i], rounds);
+        rows[i].qsecs = i < 3 ? median(q[i], rounds) : 0;
         report(&rows[i]);
+    }
     printf("  ratios vs pngquant default: none size %.3f, dPSNR %+.2f dB, time %.2fx; "
            "fs size %.3f, dPSNR %+.2f dB, time %.2fx\n",
-           (double)rows[0].osize / rows[3].osize, rows[0].psnr_im - rows[3].psnr_im,
-           rows[0].secs / rows[3].secs, (double)rows[1].osize / rows[3].osize,
-           rows[1].psnr_im - rows[3].psnr_im, rows[1].secs / rows[3].secs);
+           (double)rows[0].osize / rows[3].osize, rows[0].psnr_im - rows[3].psnr_im, ratio[0],
+           (double)rows[1].osize / rows[3].osize, rows[1].psnr_im - rows[3].psnr_im, ratio[1]);
     printf("  ratios vs pngquant --nofs:  none size %.3f, dPSNR %+.2f dB, time %.2fx\n",
-           (double)rows[0].osize / rows[4].osize, rows[0].psnr_im - rows[4].psnr_im,
-           rows[0].secs / rows[4].secs);
-    printf("  time vs pngquant 1 thread:  none %.2fx, fs %.2fx\n", rows[0].secs / rows[5].secs,
-           rows[1].secs / rows[5].secs);
+           (double)rows[0].osize / rows[4].osize, rows[0].psnr_im - rows[4].psnr_im, ratio[2]);
+    printf("  time vs pngquant 1 thread:  none %.2fx, fs %.2fx (medians of %d rounds)\n",
+           ratio[3], ratio[4], rounds);
     rs_image_free(ctx, img);
     return 0;
 }

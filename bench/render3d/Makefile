@@ -9,7 +9,7 @@ CFLAGS ?= -std=c17 -O2 -ffp-contract=off -D_POSIX_C_SOURCE=200809L -Wall -Wextra
 
 $(BUILD)/bench_render3d: bench_render3d.c $(BUILD)/libgfx_runtime.a
 	$(CC) $(CFLAGS) -I$(ROOT)/runtime -o $@ bench_render3d.c $(BUILD)/libgfx_runtime.a \
-	    -lOSMesa -lpng -lz -lgif -ljpeg -lfreetype -lm
+	    -lOSMesa -lpng -ldeflate -lz -lgif -ljpeg -lfreetype -lbrotlidec -lm
 
 .PHONY: run
 run: $(BUILD)/bench_render3d

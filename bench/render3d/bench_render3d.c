@@ -3,7 +3,7 @@
  * a 10 x 10 grid of UV spheres of 2,000 triangles each, one flat colour per
  * sphere, depth test on, no culling, no lighting. Prints the best and median
  * time of each side over the runs, triangles/s, pixels written/s and the
- * ratios. Run with LP_NUM_THREADS=1 (see README.md). */
+ * ratios (the medians of the per-run ratios; the runs interleave the sides). Run with LP_NUM_THREADS=1 (see README.md). */
 #include "render3d/m3.h"
 #include "codec/png_io.h"
 
@@ -264,12 +264,19 @@ int main(int argc, char **argv)
     long long spx = sc->stats.pixels_written;
     long sdiff = diff_pixels(im, glbuf);
     /* interleaved, so that a change in the machine's load hits all three */
-    double tg[64], tz[64], ts[64];
+    double tg[64], tz[64], ts[64], rz[64], rs[64], rsz[64];
     for (int k = 0; k < runs; k++) {
         tg[k] = run_gl(&g);
         tz[k] = run_ours(&ctx, sc, im, M3_HSR_ZBUFFER);
         ts[k] = run_ours(&ctx, sc, im, M3_HSR_SCANLINE);
+        rz[k] = tz[k] / tg[k];
+        rs[k] = ts[k] / tg[k];
+        rsz[k] = ts[k] / tz[k];
     }
+    /* the ratios are the medians of the per-run ratios */
+    qsort(rz, (size_t)runs, sizeof *rz, cmp_d);
+    qsort(rs, (size_t)runs, sizeof *rs, cmp_d);
+    qsort(rsz, (size_t)runs, sizeof *rsz, cmp_d);
     qsort(tg, (size_t)runs, sizeof *tg, cmp_d);
     qsort(tz, (size_t)runs, sizeof *tz, cmp_d);
     qsort(ts, (size_t)runs, sizeof *ts, cmp_d);
@@ -279,8 +286,8 @@ int main(int argc, char **argv)
     report("OSMesa (depth test)", glmed, glbest, tris, glpx, glmed);
     report("gfxlab zbuffer", zmed, zbest, tris, zpx, glmed);
     report("gfxlab scanline", smed, sbest, tris, spx, glmed);
-    printf("ratio zbuffer/OSMesa %.2f, scanline/OSMesa %.2f, scanline/zbuffer %.2f (medians of %d runs)\n",
-           zmed / glmed, smed / glmed, smed / zmed, runs);
+    printf("ratio zbuffer/OSMesa %.2f, scanline/OSMesa %.2f, scanline/zbuffer %.2f (medians of "
+           "the per-run ratios, %d runs)\n", rz[runs / 2], rs[runs / 2], rsz[runs / 2], runs);
     printf("pixels differing from OSMesa's image: zbuffer %ld, scanline %ld of %d\n", zdiff, sdiff,
            W * H);
     OSMesaDestroyContext(gc);

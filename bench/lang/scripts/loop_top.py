@@ -1,0 +1,4 @@
+s = 0
+for i in range(10000000):
+    s += i * 2 % 7
+print(s)

@@ -1,0 +1,36 @@
+#!/bin/sh
+# Whole jobs on a 4000x3000 photo (load, one operation, save a PNG), ours
+# against ImageMagick and vips, sides alternating (bench/pair.c): time and
+# peak resident memory of each process, and the output sizes.
+#   blur:   gaussian_blur(2)          convert -blur 0x2           vips gaussblur 2
+#   resize: resize to 50% (Lanczos-3) convert -resize 50%         vips resize 0.5
+#   gray:   grayscale("rec709")       convert -colorspace Gray    vips colourspace b-w
+# Usage: sh bench/pipeline/run.sh [ROUNDS]     (default 3)
+# The photo is bench/save's (made there if missing).
+set -eu
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+SAVE=${SAVE:-$ROOT/build-bench/save}
+OUT=${OUT:-$ROOT/build-bench/pipeline}
+GFX=${GFX:-$ROOT/build/gfxlab}
+N=${1:-3}
+command -v vips >/dev/null 2>&1 || apt-get install -y libvips-tools >/dev/null
+[ -f "$SAVE/photo.png" ] || OUT=$SAVE sh "$ROOT/bench/save/run.sh" 1 >/dev/null
+GFX=$(cd "$(dirname "$GFX")" && pwd)/$(basename "$GFX")
+mkdir -p "$OUT"
+cd "$OUT"
+cc -O2 -o pair "$ROOT/bench/pair.c"
+cp "$SAVE/photo.png" in.png
+printf 'canvas(4000, 3000)\nimage(load("in.png"))\ngaussian_blur(2)\nsave("ours_blur.png")\n' > blur.gfx
+printf 'save_image(resize(load("in.png"), 2000, 1500), "ours_resize.png")\n' > resize.gfx
+printf 'canvas(4000, 3000)\nimage(load("in.png"))\ngrayscale("rec709")\nsave("ours_gray.png")\n' > gray.gfx
+IM=convert-im6.q16
+echo "machine: $(nproc) x $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); $($IM -version | head -1 | cut -d' ' -f2-3); $(vips --version)"
+echo "image: 4000x3000, $((4000 * 3000 * 4)) bytes as RGBA; the memory goal is at most twice that ($((2 * 4000 * 3000 * 4 / 1048576)) MiB)"
+run() { # name ours-command im-args vips-args
+    echo "== $1"
+    ./pair -n "$N" -T "$1" ours="$2" im="$IM in.png $3 im_$1.png" vips="vips $4"
+    echo "sizes: ours $(stat -c %s ours_$1.png) B, ImageMagick $(stat -c %s im_$1.png) B, vips $(stat -c %s vips_$1.png) B"
+}
+run blur "$GFX -q blur.gfx" "-blur 0x2" "gaussblur in.png vips_blur.png 2"
+run resize "$GFX -q resize.gfx" "-resize 50%" "resize in.png vips_resize.png 0.5"
+run gray "$GFX -q gray.gfx" "-colorspace Gray" "colourspace in.png vips_gray.png b-w"
