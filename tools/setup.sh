@@ -39,9 +39,20 @@ need_pkgs \
     libfreetype-dev /usr/include/freetype2/ft2build.h \
     libedit-dev /usr/include/editline/readline.h \
     fonts-dejavu-core /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
+# the libFuzzer targets (tools/fuzz.sh) need clang and its sanitizer runtimes;
+# the memcheck run (tools/valgrind.sh) needs valgrind
+if [ "${GFX_FUZZ:-0}" = 1 ]; then
+    need_pkgs clang-14 clang-14 \
+        libclang-rt-14-dev /usr/lib/llvm-14/lib/clang/14.0.6/lib/linux/libclang_rt.fuzzer-x86_64.a
+fi
+if [ "${GFX_VALGRIND:-0}" = 1 ]; then
+    need_pkgs valgrind valgrind
+fi
 
 JOBS=$(nproc 2>/dev/null || echo 2)
 cmake -S "$GFX_ROOT" -B "$GFX_BUILD" -DCMAKE_BUILD_TYPE=${GFX_BUILD_TYPE:-RelWithDebInfo} \
     ${GFX_CMAKE_FLAGS:-} >/dev/null
-cmake --build "$GFX_BUILD" -j "$JOBS" -- --no-print-directory >/dev/null || \
-    cmake --build "$GFX_BUILD" -j 1
+# GFX_TARGETS (optional): build only these targets
+cmake --build "$GFX_BUILD" -j "$JOBS" ${GFX_TARGETS:+--target $GFX_TARGETS} \
+    -- --no-print-directory >/dev/null || \
+    cmake --build "$GFX_BUILD" -j 1 ${GFX_TARGETS:+--target $GFX_TARGETS}

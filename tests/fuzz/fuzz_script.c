@@ -4,9 +4,13 @@
  * with small limits so that loops, recursion and huge canvases end as
  * ordinary errors. Any crash, leak, sanitizer report or hang is a bug.
  *
- * Build: cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang -DGFX_FUZZ=ON
- *        make -C build-fuzz fuzz_script
- * Run:   build-fuzz/fuzz_script -max_total_time=300 tests/fuzz/corpus examples tests/lang
+ * Inputs of any length are run; tools/fuzz.sh lets libFuzzer grow them to
+ * 64 KiB (-max_len=65536), past the 16 KiB flex keeps for one token.
+ * The run is sandboxed: files are read from $GFX_FUZZ_DATA (tools/fuzz.sh
+ * fills it with small images, meshes and a font, so load(), load_obj() and
+ * font() reach real decoders) and written to a private folder only.
+ *
+ * Build and run: sh tools/fuzz.sh script 60
  */
 #include "interp.h"
 
@@ -14,8 +18,21 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+/* Where saves go: a folder of this process (fuzzing jobs run side by side). */
+static const char *out_dir(void)
+{
+    static char dir[64];
+    if (!dir[0]) {
+        snprintf(dir, sizeof dir, "/tmp/gfx-fuzz-out-%ld", (long)getpid());
+        mkdir(dir, 0700);
+    }
+    return dir;
+}
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
@@ -25,13 +42,18 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     lim.max_memory = (size_t)64 << 20;
     lim.max_side = 256;
     lim.max_pixel_bytes = (size_t)1 << 20;
+    lim.max_seconds = 5;
     Interp *I = interp_new(&lim);
     if (!I)
         return 0;
     FILE *devnull = fopen("/dev/null", "w");
     I->out = devnull;
+    I->sandbox = true;
+    const char *in = getenv("GFX_FUZZ_DATA");
     free(I->out_dir);
-    I->out_dir = strdup("/tmp/gfx-fuzz-out"); /* saves land here, or fail */
+    I->out_dir = strdup(out_dir());
+    free(I->script_dir);
+    I->script_dir = strdup(in && in[0] ? in : out_dir());
     interp_run(I, "<fuzz>", (const char *)data, size, false);
     interp_free(I);
     fclose(devnull);
