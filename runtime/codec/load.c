@@ -257,6 +257,8 @@ static void pl_expand_palette(png_structp png, png_infop info, PngSrc *s, RsImag
     if (!png_get_tRNS(png, info, &trans, &ntrans, NULL))
         ntrans = 0;
     for (int y = 0; y < im->h; y++) {
+        if (rs_tick(s->ctx, (uint64_t)im->w) != RS_OK)
+            pl_fail_own(png, s, "stopped");
         uint8_t *row = rs_px(im, 0, y);
         for (int x = im->w - 1; x >= 0; x--) {
             int i = row[x];
@@ -330,9 +332,7 @@ static RsImage *pl_decode(RsCtx *ctx, PngSrc *s, const char *name, const Lim *l)
     if (!info || setjmp(png_jmpbuf(png))) {
         rs_image_free(ctx, im);
         png_destroy_read_struct(&png, &info, NULL);
-        if (strcmp(s->reason, "stopped") == 0)
-            rs_fail(ctx, "stopped");
-        else
+        if (!ctx->stopped) /* a stop keeps the reason rs_tick gave */
             lfail(ctx, name, "%s", s->own ? s->reason : "out of memory");
         return NULL;
     }
@@ -365,10 +365,20 @@ static RsImage *pl_load(RsCtx *ctx, const uint8_t *p, size_t n, const char *name
 
 /* {====== JPEG ======} */
 
+/* Scans one JPEG may have. Encoders write about ten for a progressive file;
+ * a file repeating one scan thousands of times only makes the decoder work
+ * (every scan of a progressive file is decoded before the first row). */
+#define JPG_MAX_SCANS 500
+
 typedef struct JpgErr {
-    struct jpeg_error_mgr pub;  /* libjpeg's part; must be first */
+    struct jpeg_error_mgr pub;      /* libjpeg's part; must be first */
+    struct jpeg_progress_mgr prog;  /* jpg_progress: work and the scan limit */
+    RsCtx *ctx;                     /* where work is counted */
+    int scan;                       /* input scan and iMCU row seen at the last call */
+    unsigned row;
+    int stopped;                    /* rs_tick asked to stop (ctx->err says why) */
     jmp_buf jb;
-    char msg[JMSG_LENGTH_MAX];  /* the reason, final */
+    char msg[JMSG_LENGTH_MAX];      /* the reason, final */
 } JpgErr;
 
 static void jpg_error_exit(j_common_ptr c)
@@ -404,6 +414,45 @@ static _Noreturn void jpg_fail(JpgErr *e, const char *reason)
 {
     snprintf(e->msg, sizeof e->msg, "%s", reason);
     longjmp(e->jb, 1);
+}
+
+/* Count work; a stop request jumps out, keeping rs_tick's reason. */
+static void jpg_tick(JpgErr *e, uint64_t work)
+{
+    if (rs_tick(e->ctx, work) != RS_OK) {
+        e->stopped = 1;
+        longjmp(e->jb, 1);
+    }
+}
+
+/* libjpeg's progress monitor: called before each iMCU row it reads (in
+ * jpeg_start_decompress for a progressive or multi-scan file, which reads
+ * every scan there) and before each call of jpeg_read_scanlines. Counts the
+ * pixels of the input rows read since the last call as work, and refuses a
+ * file with more than JPG_MAX_SCANS scans. An AC refinement scan visits
+ * every coefficient of its band in every block, even where the data says
+ * nothing: measured, it costs about five times another scan per pixel, and
+ * counts as 1 + band/16 times. */
+static void jpg_progress(j_common_ptr c)
+{
+    JpgErr *e = (JpgErr *)c->err;
+    struct jpeg_decompress_struct *d = (struct jpeg_decompress_struct *)c;
+    int scan = d->input_scan_number;
+    unsigned row = d->input_iMCU_row;
+    if (scan > JPG_MAX_SCANS) {
+        snprintf(e->msg, sizeof e->msg, "JPEG has more than %d scans, the limit", JPG_MAX_SCANS);
+        longjmp(e->jb, 1);
+    }
+    uint64_t rows = 0; /* iMCU rows read since the last call */
+    if (scan != e->scan)
+        rows = (e->scan > 0 && e->row < d->total_iMCU_rows ? d->total_iMCU_rows - e->row : 0) + row;
+    else if (row > e->row)
+        rows = row - e->row;
+    e->scan = scan;
+    e->row = row;
+    uint64_t weight = d->Ah > 0 && d->Ss > 0 ? 1 + (uint64_t)(d->Se - d->Ss + 1) / 16 : 1;
+    if (rows)
+        jpg_tick(e, rows * (uint64_t)d->max_v_samp_factor * DCTSIZE * d->image_width * weight);
 }
 
 /* Read a 16/32-bit TIFF integer in the given byte order. */
@@ -522,8 +571,7 @@ static int jpg_orientation(struct jpeg_decompress_struct *c)
 }
 
 /* Decode rows into im; a stop request jumps out through the error path. */
-static void jpg_rows(RsCtx *ctx, struct jpeg_decompress_struct *c, JpgErr *e, RsImage *im,
-                     int cmyk)
+static void jpg_rows(struct jpeg_decompress_struct *c, JpgErr *e, RsImage *im, int cmyk)
 {
     while (c->output_scanline < c->output_height) {
         JSAMPROW row = rs_px(im, 0, (int)c->output_scanline);
@@ -531,19 +579,25 @@ static void jpg_rows(RsCtx *ctx, struct jpeg_decompress_struct *c, JpgErr *e, Rs
             jpg_fail(e, "truncated JPEG file");
         if (cmyk)
             jpg_cmyk_row(row, im->w, c->saw_Adobe_marker);
-        if (rs_tick(ctx, (uint64_t)im->w) != RS_OK)
-            jpg_fail(e, "stopped");
+        jpg_tick(e, (uint64_t)im->w);
     }
 }
 
-/* Set up libjpeg's error manager: errors and truncation jump to e->jb. */
-static void jpg_init_err(struct jpeg_decompress_struct *c, JpgErr *e)
+/* Set up libjpeg's error manager (errors and truncation jump to e->jb)
+ * and progress monitor. */
+static void jpg_init_err(RsCtx *ctx, struct jpeg_decompress_struct *c, JpgErr *e)
 {
     memset(c, 0, sizeof *c);
     c->err = jpeg_std_error(&e->pub);
     e->pub.error_exit = jpg_error_exit;
     e->pub.emit_message = jpg_emit;
     e->pub.output_message = jpg_output;
+    memset(&e->prog, 0, sizeof e->prog);
+    e->prog.progress_monitor = jpg_progress;
+    e->ctx = ctx;
+    e->scan = 0;
+    e->row = 0;
+    e->stopped = 0;
     e->msg[0] = 0;
 }
 
@@ -553,17 +607,16 @@ static RsImage *jpg_load(RsCtx *ctx, const uint8_t *p, size_t n, const char *nam
     struct jpeg_decompress_struct c;
     JpgErr e;
     RsImage *volatile im = NULL;
-    jpg_init_err(&c, &e);
+    jpg_init_err(ctx, &c, &e);
     if (setjmp(e.jb)) {
         jpeg_destroy_decompress(&c);
         rs_image_free(ctx, im);
-        if (strcmp(e.msg, "stopped") == 0)
-            rs_fail(ctx, "stopped");
-        else if (strcmp(e.msg, "limit") != 0)
+        if (!e.stopped && strcmp(e.msg, "limit") != 0) /* a stop keeps rs_tick's reason */
             lfail(ctx, name, "%s", e.msg[0] ? e.msg : "corrupt JPEG file");
         return NULL;
     }
     jpeg_create_decompress(&c);
+    c.progress = &e.prog;
     jpeg_mem_src(&c, p, (unsigned long)n);
     if (l->orient)
         jpeg_save_markers(&c, JPEG_APP0 + 1, 0xFFFF);
@@ -577,7 +630,7 @@ static RsImage *jpg_load(RsCtx *ctx, const uint8_t *p, size_t n, const char *nam
         jpg_fail(&e, "unsupported JPEG colour space");
     if (!(im = rs_image_new(ctx, (int)c.output_width, (int)c.output_height, NULL)))
         jpg_fail(&e, "out of memory");
-    jpg_rows(ctx, &c, &e, im, cmyk);
+    jpg_rows(&c, &e, im, cmyk);
     int orient = l->orient ? jpg_orientation(&c) : 1;
     jpeg_finish_decompress(&c);
     jpeg_destroy_decompress(&c);
@@ -735,6 +788,9 @@ static int gif_extension(RsCtx *ctx, ImgGifReader *r, GifCtl *ctl)
         netscape = 1;
     }
     while (ext) {
+        int rc = rs_tick(ctx, (uint64_t)ext[0] + 1); /* bytes of extension data as work */
+        if (rc != RS_OK)
+            return rc;
         if (DGifGetExtensionNext(r->gif, &ext) == GIF_ERROR)
             return gif_fail(ctx, r, r->gif->Error);
         if (netscape && ext && ext[0] >= 3 && ext[1] == 1) {

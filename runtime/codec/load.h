@@ -12,6 +12,14 @@
  * libpng/libjpeg longjmps are contained here, GIF frame rectangles must lie
  * inside the logical screen and palette indices inside the palette.
  *
+ * Work: decoding counts work through rs_tick — the pixels of every row
+ * decoded (for a progressive or multi-scan JPEG every row of every scan, all
+ * of which libjpeg reads before the first output row) and the bytes of GIF
+ * extension blocks — so a step or time limit stops a hostile file midway:
+ * the call then fails with RS_STOP's reason left in ctx->err and
+ * ctx->stopped set. A JPEG with more than 500 scans is refused ("JPEG has
+ * more than 500 scans, the limit"); encoders write about ten.
+ *
  * Errors: every failure leaves ctx->err as "cannot load 'NAME': REASON",
  * e.g. "cannot load 'x.png': truncated PNG file" or "cannot load 'y.dat': not
  * a PNG, GIF or JPEG file" (docs/imageio.md lists them all).

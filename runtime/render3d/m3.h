@@ -224,7 +224,9 @@ typedef struct M3ObjOpts {
  * so far); ignores comments, o, g, s, usemtl, mtllib, l, p and other
  * statements. Normals are computed when the
  * file has none. Errors read "malformed OBJ: line 12: face index 40 out of
- * range (31 vertices)". opts may be NULL (keep polygons, default limits). */
+ * range (31 vertices)". opts may be NULL (keep polygons, default limits).
+ * Counts one unit of work (rs_tick) per byte read and per face corner built;
+ * a stop request makes it return NULL with ctx->stopped set. */
 M3Mesh *m3_obj_parse(RsCtx *ctx, const char *text, size_t len, const M3ObjOpts *opts);
 /* Read and parse an OBJ file ("cannot read 'x.obj': No such file or
  * directory"; the file may be at most 256 MiB). */

@@ -244,6 +244,10 @@ static M3Mesh *obj_build(ObjParser *P)
     int face = 0;
     size_t at = 0, c0 = 0;
     for (size_t f = 0; f < P->nf; c0 += (size_t)P->fcount[f], f++) {
+        if (rs_tick(P->ctx, (uint64_t)P->fcount[f]) != RS_OK) {
+            m3_mesh_free(P->ctx, m);
+            return NULL;
+        }
         int n = P->fcount[f], tris = P->triangulate ? n - 2 : 1;
         for (int t = 0; t < tris; t++) {
             int k = P->triangulate ? 3 : n;
@@ -274,7 +278,8 @@ static void parser_free(ObjParser *P)
     rs_free(P->ctx, P->fline);
 }
 
-/* Run parse_line over every line of text; buf is scratch of size len+1. */
+/* Run parse_line over every line of text; buf is scratch of size len+1.
+ * RS_OK, RS_ERR, or RS_STOP when the tick hook asks to stop. */
 static int parse_all(ObjParser *P, const char *text, size_t len, char *buf)
 {
     size_t i = 0;
@@ -283,6 +288,8 @@ static int parse_all(ObjParser *P, const char *text, size_t len, char *buf)
         while (j < len && text[j] != '\n')
             j++;
         P->line++;
+        if (rs_tick(P->ctx, (uint64_t)(j - i) + 1) != RS_OK) /* bytes read as work */
+            return RS_STOP;
         if (memchr(text + i, '\0', j - i))
             return perr(P, "NUL byte in text", NULL);
         memcpy(buf, text + i, j - i);

@@ -19,6 +19,10 @@ typedef struct JSpec {
     unsigned app1_len;
 } JSpec;
 
+/* write_jpeg writes progressive files (libjpeg's simple progression: 10
+ * scans for YCbCr) while this is set. */
+static int write_progressive;
+
 static uint8_t *write_jpeg(const JSpec *s, size_t *n)
 {
     struct jpeg_compress_struct c;
@@ -36,6 +40,8 @@ static uint8_t *write_jpeg(const JSpec *s, size_t *n)
     jpeg_set_quality(&c, 100, TRUE);
     if (s->cs == JCS_CMYK)
         c.write_Adobe_marker = s->adobe ? TRUE : FALSE;
+    if (write_progressive)
+        jpeg_simple_progression(&c);
     jpeg_start_compress(&c, TRUE);
     if (s->app1)
         jpeg_write_marker(&c, JPEG_APP0 + 1, s->app1, s->app1_len);
@@ -250,6 +256,61 @@ static void test_oom(void)
     free(px);
 }
 
+/* Work seen by a tick hook; stops once past `stop_at` (0: never). */
+static uint64_t work_seen, stop_at;
+static int count_work(void *ud, uint64_t w)
+{
+    (void)ud;
+    work_seen += w;
+    return stop_at && work_seen >= stop_at;
+}
+
+/* Regression (a progressive JPEG repeating one scan decoded for 26 s under
+ * a 3 s limit): libjpeg reads every scan of a progressive file inside
+ * jpeg_start_decompress, before the first row, so the rows alone did not
+ * show the work. Every row of every scan counts now, and a stop request
+ * during the scans ends the load with the hook's reason. */
+static void test_progressive_scans_count(void)
+{
+    uint8_t *px = two_halves(256, 256);
+    JSpec s = {256, 256, JCS_RGB, 3, px, 0, NULL, 0};
+    size_t nb, np;
+    uint8_t *base = write_jpeg(&s, &nb);
+    write_progressive = 1;
+    uint8_t *prog = write_jpeg(&s, &np);
+    write_progressive = 0;
+    RsCtx c;
+    rs_ctx_init(&c);
+    c.tick = count_work;
+    work_seen = stop_at = 0;
+    RsImage *im = img_load_mem(&c, base, nb, "b.jpg", NULL);
+    CHECK(im != NULL);
+    rs_image_free(&c, im);
+    uint64_t base_work = work_seen + c.pending;
+    rs_ctx_init(&c);
+    c.tick = count_work;
+    work_seen = 0;
+    im = img_load_mem(&c, prog, np, "p.jpg", NULL);
+    CHECK(im != NULL);
+    CHECK(im && near(im, 10, 10, 200, 40, 40, 8));
+    rs_image_free(&c, im);
+    uint64_t prog_work = work_seen + c.pending;
+    /* baseline: one scan read and one pass out (2 x 65536); progressive: 10 scans */
+    CHECK(base_work == 2 * 256 * 256);
+    CHECK(prog_work >= 10 * 256 * 256);
+    /* stop inside the scans, long before the first output row */
+    rs_ctx_init(&c);
+    c.tick = count_work;
+    work_seen = 0;
+    stop_at = 65536;
+    CHECK(img_load_mem(&c, prog, np, "p.jpg", NULL) == NULL);
+    CHECK(c.stopped);
+    CHECK_STR(c.err, "stopped");
+    free(base);
+    free(prog);
+    free(px);
+}
+
 int main(void)
 {
     RsCtx ctx;
@@ -259,5 +320,6 @@ int main(void)
     test_orientation(&ctx);
     test_bad(&ctx);
     test_oom();
+    test_progressive_scans_count();
     return check_done("rt_load_jpeg");
 }

@@ -370,6 +370,44 @@ static void test_oom(void)
     CHECK(ok > 0); /* the budget eventually suffices */
 }
 
+/* Work seen by the tick hook, which stops past stop_at. */
+static uint64_t obj_work, obj_stop_at;
+static int obj_tick(void *ud, uint64_t w)
+{
+    (void)ud;
+    obj_work += w;
+    return obj_work >= obj_stop_at;
+}
+
+/* Regression (an OBJ with millions of faces ran past the limits): the
+ * reader counts its bytes and corners as work and stops when asked. */
+static void test_obj_stop(void)
+{
+    size_t nf = 200000, n = 0;
+    char *text = malloc(24 + nf * 8 + 1);
+    n += (size_t)sprintf(text, "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
+    for (size_t i = 0; i < nf; i++)
+        n += (size_t)sprintf(text + n, "f 1 2 3\n");
+    RsCtx c;
+    rs_ctx_init(&c);
+    c.tick = obj_tick;
+    obj_work = 0;
+    obj_stop_at = (uint64_t)-1;
+    M3Mesh *m = m3_obj_parse(&c, text, n, NULL);
+    CHECK(m && m->nfaces == (int)nf);
+    m3_mesh_free(&c, m);
+    CHECK(obj_work + c.pending == n + 3 * nf); /* every byte, every corner */
+    rs_ctx_init(&c);
+    c.tick = obj_tick;
+    obj_work = 0;
+    obj_stop_at = n / 2;
+    CHECK(m3_obj_parse(&c, text, n, NULL) == NULL);
+    CHECK(c.stopped);
+    CHECK_STR(c.err, "stopped");
+    CHECK(obj_work < n); /* stopped while reading, not after */
+    free(text);
+}
+
 int main(void)
 {
     RsCtx ctx;
@@ -382,5 +420,6 @@ int main(void)
     test_obj_errors(&ctx);
     test_house(&ctx);
     test_oom();
+    test_obj_stop();
     return check_done("rt_m3_mesh");
 }
