@@ -51,3 +51,13 @@ foreach(script ${GFX_SH_TESTS})
   add_test(NAME cli/${name} COMMAND sh ${script} $<TARGET_FILE:gfxlab> ${CMAKE_SOURCE_DIR}
            ${CMAKE_CURRENT_BINARY_DIR}/cli-out/${name})
 endforeach()
+
+# Hostile files loaded through the builtins (tests/malformed): the small ones
+# are committed, the big ones written at test time by gen_malformed.
+add_executable(gen_malformed ${CMAKE_CURRENT_SOURCE_DIR}/malformed/gen_malformed.c)
+target_compile_options(gen_malformed PRIVATE ${GFX_WARN})
+target_link_libraries(gen_malformed PRIVATE GIF::GIF JPEG::JPEG ZLIB::ZLIB)
+add_test(NAME malformed/files
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/malformed/malformed.sh $<TARGET_FILE:gfxlab>
+                 $<TARGET_FILE:gen_malformed> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/malformed-out)
