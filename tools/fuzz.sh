@@ -11,8 +11,8 @@
 # The working corpus of each target lives in build-fuzz/corpus/TARGET and
 # grows from run to run; each run first adds the seeds: the small files in
 # tests/fuzz/seeds/TARGET and the examples and test files of its kind
-# (scripts, images, meshes; the system's DejaVu fonts). Inputs may grow to
-# 64 KiB (fonts: 1 MiB). A crash, leak, sanitizer report, timeout or memory
+# (scripts, images, meshes; the system's DejaVu fonts; for scripts also one
+# with a 40 KB line). Inputs may grow to 64 KiB (fonts: 1 MiB). A crash, leak, sanitizer report, timeout or memory
 # blow-up is saved as build-fuzz/artifacts/TARGET-*; the command then exits
 # non-zero. Every run prints one line per target: executions, executions
 # per second, corpus size and what was found.
@@ -62,6 +62,12 @@ seed() {
         # one name per content, so seeds never pile up in the corpus
         cp "$f" "$2/seed-$(cksum < "$f" | tr ' ' '-')"
     done
+    # a script with a 40 KB line (a pasted data table): libFuzzer grows inputs
+    # only slowly past its largest seed, and long tokens must be in reach
+    if [ "$1" = script ]; then
+        awk 'BEGIN { printf "let data = ["; for (i = 0; i < 8000; i++) printf "%d, ", i * 7 % 1000;
+                     printf "0]\nprint(len(data))\n" }' > "$2/seed-long-line"
+    fi
 }
 
 # The folder scripts read from: small images, the meshes and a font.

@@ -160,6 +160,10 @@ typedef struct PngSrc {
     int own;           /* reason already final */
 } PngSrc;
 
+static void pl_fail_own(png_structp png, PngSrc *s, const char *reason);
+
+/* libpng's reads; the bytes read count as work, so that a file of many
+ * chunks is stopped by a limit while its chunks are parsed. */
 static void pl_read_cb(png_structp png, png_bytep out, size_t len)
 {
     PngSrc *s = png_get_io_ptr(png);
@@ -170,6 +174,8 @@ static void pl_read_cb(png_structp png, png_bytep out, size_t len)
     }
     memcpy(out, s->p + s->pos, len);
     s->pos += len;
+    if (rs_tick(s->ctx, len) != RS_OK)
+        pl_fail_own(png, s, "stopped");
 }
 
 static void pl_error_cb(png_structp png, png_const_charp msg)
@@ -210,6 +216,14 @@ static void pl_fail_own(png_structp png, PngSrc *s, const char *reason)
     s->own = 1;
     png_error(png, reason);
 }
+
+/* Ancillary chunks the loader never uses, skipped unread (5 bytes a name).
+ * Text chunks above all: each zTXt or iTXt may inflate to megabytes, and
+ * libpng keeps a thousand of them (a 7 MB file of 1000 zTXt chunks took
+ * four minutes and 2 GB). gAMA, sRGB and iCCP are still read (the gamma
+ * option looks at them), tRNS and the critical chunks always. */
+static const png_byte pl_skipped[] = "tEXt\0zTXt\0iTXt\0sPLT\0eXIf\0tIME\0hIST\0pCAL\0"
+                                     "sCAL\0sTER\0oFFs\0pHYs\0bKGD\0cHRM\0sBIT\0";
 
 /* Check the IHDR straight from the bytes, before libpng allocates anything. */
 static int pl_precheck(RsCtx *ctx, const char *name, const uint8_t *p, size_t n, const Lim *l)
@@ -337,6 +351,9 @@ static RsImage *pl_decode(RsCtx *ctx, PngSrc *s, const char *name, const Lim *l)
         return NULL;
     }
     png_set_user_limits(png, (png_uint_32)l->side, (png_uint_32)l->side);
+    png_set_keep_unknown_chunks(png, PNG_HANDLE_CHUNK_NEVER, NULL, 0);
+    png_set_keep_unknown_chunks(png, PNG_HANDLE_CHUNK_NEVER, pl_skipped,
+                                (int)(sizeof pl_skipped - 1) / 5);
     png_set_read_fn(png, s, pl_read_cb);
     png_read_info(png, info);
     int passes, palette = pl_setup(png, info, s, &passes);

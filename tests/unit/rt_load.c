@@ -401,6 +401,43 @@ static void test_oversized(void)
     free(b.p);
 }
 
+/* Regression (a 7 MB PNG of 1000 zTXt chunks, each inflating to 7 MB, took
+ * four minutes and 2 GB, and no limit saw it): text and other unused
+ * ancillary chunks are skipped unread. */
+static void test_text_bomb(void)
+{
+    uint8_t px[3] = {10, 20, 30};
+    Spec s = {1, 1, 2, 8, 0, px, 0, NULL, 0, NULL, {0}, 0};
+    Buf png = write_png(&s);
+    size_t big = (size_t)4 << 20;
+    uint8_t *text = calloc(1, big + 9);
+    memcpy(text, "Comment", 8); /* keyword, NUL, then method 0 and the deflated text */
+    uLongf zn = compressBound((uLong)big);
+    uint8_t *chunk = malloc(zn + 21);
+    CHECK(compress2(chunk + 17, &zn, text + 9, (uLong)big, 9) == Z_OK);
+    memcpy(chunk + 8, text, 9);
+    put_be32(chunk, (uint32_t)zn + 9);
+    memcpy(chunk + 4, "zTXt", 4);
+    put_be32(chunk + 17 + zn, (uint32_t)crc32(0, chunk + 4, (uInt)zn + 13));
+    Buf b = {0};
+    buf_put(&b, png.p, 33); /* signature and IHDR */
+    for (int i = 0; i < 200; i++)
+        buf_put(&b, chunk, zn + 21);
+    buf_put(&b, png.p + 33, png.n - 33);
+    RsCtx c;
+    rs_ctx_init(&c);
+    c.alloc = counting_alloc;
+    biggest = 0;
+    RsImage *im = img_load_mem(&c, b.p, b.n, "bomb.png", NULL);
+    CHECK(im && px_is(im, 0, 0, 10, 20, 30, 255));
+    CHECK(biggest < ((size_t)1 << 20)); /* no text was inflated */
+    rs_image_free(&c, im);
+    free(b.p);
+    free(chunk);
+    free(text);
+    free(png.p);
+}
+
 /* Every truncation of a valid PNG fails cleanly with a named reason. */
 static void test_truncated(RsCtx *ctx)
 {
@@ -566,5 +603,6 @@ int main(void)
     test_photos(&ctx);
     test_oom();
     test_stop();
+    test_text_bomb();
     return check_done("rt_load");
 }
