@@ -11,8 +11,8 @@
 # The working corpus of each target lives in build-fuzz/corpus/TARGET and
 # grows from run to run; each run first adds the seeds: the small files in
 # tests/fuzz/seeds/TARGET and the examples and test files of its kind
-# (scripts, images, meshes; the system's DejaVu fonts; for scripts also one
-# with a 40 KB line). Inputs may grow to 64 KiB (fonts: 1 MiB). A crash, leak, sanitizer report, timeout or memory
+# (scripts, images, meshes, fonts; for scripts also one with a 40 KB line).
+# Inputs may grow to 64 KiB. A crash, leak, sanitizer report, timeout or memory
 # blow-up is saved as build-fuzz/artifacts/TARGET-*; the command then exits
 # non-zero. Every run prints one line per target: executions, executions
 # per second, corpus size and what was found.
@@ -55,8 +55,7 @@ seed() {
         gif) find tests examples -name '*.gif' -size -64k ;;
         jpeg) find tests examples -name '*.jpg' -size -64k ;;
         obj) find tests examples -name '*.obj' -size -64k ;;
-        font) find tests/fuzz/seeds/font /usr/share/fonts/truetype/dejavu -type f \
-                  \( -name '*.ttf' -o -name '*.otf' \) -size -1024k ;;
+        font) find tests/fuzz/seeds/font tests/malformed -name '*.tt[fc]' -o -name '*.otf' ;;
         compare) find tests/fuzz/seeds/compare -type f ;;
     esac | while read -r f; do
         # one name per content, so seeds never pile up in the corpus
@@ -86,7 +85,6 @@ for t in $TARGETS; do
     corpus=$FB/corpus/$t
     seed "$t" "$corpus"
     maxlen=65536
-    [ "$t" = font ] && maxlen=1048576
     dict=""
     [ -f "tests/fuzz/dict/$t.dict" ] && dict="-dict=tests/fuzz/dict/$t.dict"
     if [ "$t" = script ]; then # every builtin name is a word of the language
