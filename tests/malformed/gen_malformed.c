@@ -289,34 +289,37 @@ static void gif_frame_desc(Buf *b, unsigned x, unsigned y, unsigned w, unsigned 
     put8(b, 0);
 }
 
-static void small_gif(void)
+/* A GIF of one frame: a sw x sh screen with a table of 2^gct colours (0:
+ * none), a w x h frame at (x, y) holding the first npx pixels of px; only
+ * its first `cut` bytes are written when cut > 0. */
+static void gif_one(const char *name, unsigned sw, unsigned sh, int gct, unsigned x, unsigned y,
+                    unsigned w, unsigned h, int npx, size_t cut)
 {
     static const uint8_t px[16] = {0, 1, 0, 1, 1, 0, 1, 0, 0, 1, 0, 1, 1, 0, 1, 3};
     Buf b = {0};
-    /* 4x4 with a 2-colour table; the last pixel uses index 3 */
-    gif_screen(&b, 4, 4, 1);
-    gif_frame_desc(&b, 0, 0, 4, 4);
-    gif_pixels(&b, px, 16);
+    gif_screen(&b, sw, sh, gct);
+    if (npx >= 0) {
+        gif_frame_desc(&b, x, y, w, h);
+        gif_pixels(&b, px, npx);
+    }
     put8(&b, 0x3B);
-    save("gif_palette_index.gif", b.p, b.n);
-    save("gif_truncated.gif", b.p, 30);
+    save(name, b.p, cut ? cut : b.n);
+    free(b.p);
+}
 
-    b.n = 0;
-    gif_screen(&b, 4, 4, 1);
-    gif_frame_desc(&b, 0, 0, 4, 0);
-    gif_pixels(&b, px, 0);
-    put8(&b, 0x3B);
-    save("gif_zero_height.gif", b.p, b.n);
-
-    b.n = 0;
-    gif_screen(&b, 4, 4, 1);
-    gif_frame_desc(&b, 3, 2, 4, 4);
-    gif_pixels(&b, px, 16);
-    put8(&b, 0x3B);
-    save("gif_outside_screen.gif", b.p, b.n);
+static void small_gif(void)
+{
+    /* a 2-colour table; the last pixel uses index 3 */
+    gif_one("gif_palette_index.gif", 4, 4, 1, 0, 0, 4, 4, 16, 0);
+    gif_one("gif_truncated.gif", 4, 4, 1, 0, 0, 4, 4, 16, 30);
+    gif_one("gif_zero_height.gif", 4, 4, 1, 0, 0, 4, 0, 0, 0);
+    gif_one("gif_outside_screen.gif", 4, 4, 1, 3, 2, 4, 4, 16, 0);
+    gif_one("gif_no_colour_table.gif", 4, 4, 0, 0, 0, 4, 4, 15, 0);
+    gif_one("gif_huge_screen.gif", 65535, 65535, 1, 0, 0, 0, 0, -1, 0);
+    gif_one("gif_no_frames.gif", 4, 4, 1, 0, 0, 0, 0, -1, 0);
 
     /* codes that name table entries that do not exist yet */
-    b.n = 0;
+    Buf b = {0};
     gif_screen(&b, 4, 4, 1);
     gif_frame_desc(&b, 0, 0, 4, 4);
     Lzw z = {0};
@@ -327,23 +330,6 @@ static void small_gif(void)
     lzw_flush(&b, &z, 2);
     put8(&b, 0x3B);
     save("gif_lzw_garbage.gif", b.p, b.n);
-
-    b.n = 0;
-    gif_screen(&b, 4, 4, 0);
-    gif_frame_desc(&b, 0, 0, 4, 4);
-    gif_pixels(&b, px, 15);
-    put8(&b, 0x3B);
-    save("gif_no_colour_table.gif", b.p, b.n);
-
-    b.n = 0;
-    gif_screen(&b, 65535, 65535, 1);
-    put8(&b, 0x3B);
-    save("gif_huge_screen.gif", b.p, b.n);
-
-    b.n = 0;
-    gif_screen(&b, 4, 4, 1);
-    put8(&b, 0x3B);
-    save("gif_no_frames.gif", b.p, b.n);
     free(b.p);
 }
 
