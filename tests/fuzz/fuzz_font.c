@@ -12,6 +12,7 @@
 #include "text/text.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -20,13 +21,22 @@ enum { WORK_BUDGET = 20000000 };
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-/* The file the inputs go to: one per process (fuzzing jobs run side by side). */
+static char font_file[64];
+
+static void remove_path(void)
+{
+    unlink(font_file);
+}
+
+/* The file the inputs go to: one per process (fuzzing jobs run side by
+ * side), removed when libFuzzer exits. */
 static const char *font_path(void)
 {
-    static char path[64];
-    if (!path[0])
-        snprintf(path, sizeof path, "/tmp/gfx-fuzz-font-%ld.ttf", (long)getpid());
-    return path;
+    if (!font_file[0]) {
+        snprintf(font_file, sizeof font_file, "/tmp/gfx-fuzz-font-%ld.ttf", (long)getpid());
+        atexit(remove_path);
+    }
+    return font_file;
 }
 
 static int write_input(const char *path, const uint8_t *data, size_t size)

@@ -12,24 +12,43 @@
  *
  * Build and run: sh tools/fuzz.sh script 60
  */
+#define _XOPEN_SOURCE 700 /* nftw */
 #include "interp.h"
 
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <ftw.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-/* Where saves go: a folder of this process (fuzzing jobs run side by side). */
+static char dir[64];
+
+static int remove_one(const char *p, const struct stat *st, int flag, struct FTW *ftw)
+{
+    (void)st;
+    (void)flag;
+    (void)ftw;
+    remove(p);
+    return 0;
+}
+
+static void remove_dir(void)
+{
+    nftw(dir, remove_one, 16, FTW_DEPTH | FTW_PHYS);
+}
+
+/* Where saves go: a folder of this process (fuzzing jobs run side by side),
+ * removed with what the scripts saved when libFuzzer exits. */
 static const char *out_dir(void)
 {
-    static char dir[64];
     if (!dir[0]) {
         snprintf(dir, sizeof dir, "/tmp/gfx-fuzz-out-%ld", (long)getpid());
         mkdir(dir, 0700);
+        atexit(remove_dir);
     }
     return dir;
 }
