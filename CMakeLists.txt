@@ -51,6 +51,7 @@ target_link_libraries(gfx_runtime PUBLIC PNG::PNG ZLIB::ZLIB GIF::GIF JPEG::JPEG
                       Freetype::Freetype m)
 target_compile_definitions(gfx_runtime PRIVATE
   GFX_DEFAULT_FONT_DIR="/usr/share/fonts/truetype/dejavu")
+include(${CMAKE_SOURCE_DIR}/runtime/bgi/stroke_fonts.cmake)
 
 # ---- grammar/: scanner, parser, AST ----
 BISON_TARGET(GfxParser ${CMAKE_SOURCE_DIR}/grammar/parser.y ${CMAKE_BINARY_DIR}/parser.c

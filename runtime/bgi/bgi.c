@@ -91,7 +91,9 @@ void bgi_graphdefaults(BgiState *st, ImgDoc *d)
     BgiArcCoords arc = st->arc;
     int ax = st->aspect_x, ay = st->aspect_y;
     const BgiOutlineFont *of = st->outline;
+    bool of_first = st->outline_first;
     bgi_state_init(st, d->w, d->h);
+    st->outline_first = of_first;
     st->arc = arc;
     st->aspect_x = ax;
     st->aspect_y = ay;
@@ -272,6 +274,14 @@ int bgi_setlinestyle(RsCtx *ctx, BgiState *st, int style, unsigned upattern, int
     return RS_OK;
 }
 
+int bgi_setlinestyle_borland(RsCtx *ctx, BgiState *st, int style, unsigned upattern,
+                             int thickness)
+{
+    if (thickness != BGI_NORM_WIDTH && thickness != BGI_THICK_WIDTH)
+        return bad(ctx, st, BGI_grError, "line thickness must be NORM_WIDTH (1) or THICK_WIDTH (3)");
+    return bgi_setlinestyle(ctx, st, style, upattern, thickness);
+}
+
 void bgi_getlinesettings(const BgiState *st, int *style, unsigned *upattern, int *thickness)
 {
     *style = st->line_style;
@@ -387,11 +397,18 @@ int bgi_setallpalette(RsCtx *ctx, BgiState *st, ImgDoc *d, const BgiPalette *p)
     return RS_OK;
 }
 
+/* A VGA DAC component: the register keeps the low 6 bits (0..63), shown
+ * as 0..255 (63 -> 255, 42 -> 170 = 0xAA, 21 -> 85 = 0x55). */
+static uint8_t dac_level(int v)
+{
+    return (uint8_t)(((v & 63) * 255 + 31) / 63);
+}
+
 int bgi_setrgbpalette(RsCtx *ctx, BgiState *st, ImgDoc *d, int colornum, int r, int g, int b)
 {
     if (colornum < 0 || colornum > 63)
         return bad(ctx, st, BGI_grError, "palette entry must be 0..15 (or a DAC number 16..63)");
-    uint8_t rgb[3] = {clamp_byte(r), clamp_byte(g), clamp_byte(b)};
+    uint8_t rgb[3] = {dac_level(r), dac_level(g), dac_level(b)};
     int hits[16], n = 0;
     if (colornum < 16) {
         hits[n++] = colornum;

@@ -119,8 +119,10 @@ typedef struct BgiPalette {
 } BgiPalette;
 
 /* A scalable renderer for the stroked fonts (TRIPLEX_FONT ..), supplied by
- * another module (FreeType-based). Until one is installed in BgiState,
- * stroked fonts are drawn with the 8x8 font scaled to a similar height. */
+ * another module (FreeType-based). The stroked fonts are drawn as strokes
+ * (stroke_font.h) where their table was built in; otherwise with this hook
+ * if one is installed in BgiState, else with the 8x8 font scaled to
+ * Borland's heights. */
 typedef struct BgiOutlineFont {
     /* Draw s with justification point (x, y) in user coordinates; m maps
      * user to canvas pixels (viewport and transform included). aa asks for
@@ -153,7 +155,9 @@ typedef struct BgiState {
     int result;                /* last error code, read and reset by bgi_graphresult */
     double m[6];               /* user -> viewport transform (identity by default) */
     bool aa;                   /* anti-aliased lines, curves and polygons */
-    const BgiOutlineFont *outline; /* stroked-font renderer or NULL (borrowed) */
+    const BgiOutlineFont *outline; /* stroked-font renderer or NULL (borrowed); used
+                                      when the font's strokes are not built in */
+    bool outline_first;        /* use outline even where strokes are built in */
 } BgiState;
 
 /* getimage's result: pixels with their palette indices. */
@@ -222,6 +226,10 @@ void bgi_fill_tile(const BgiState *st, int style, uint8_t pat[8]);
 /* setlinestyle: style 0..4, thickness 1..D2_MAX_THICKNESS (BGI uses 1 and
  * 3); upattern matters only for USERBIT_LINE. */
 int bgi_setlinestyle(RsCtx *ctx, BgiState *st, int style, unsigned upattern, int thickness);
+/* setlinestyle as Turbo C checks it: thickness NORM_WIDTH or THICK_WIDTH
+ * only, anything else is grError and no change. */
+int bgi_setlinestyle_borland(RsCtx *ctx, BgiState *st, int style, unsigned upattern,
+                             int thickness);
 void bgi_getlinesettings(const BgiState *st, int *style, unsigned *upattern, int *thickness);
 /* The 16-bit pattern lines are drawn with (bit 15 first). */
 unsigned bgi_line_pattern(const BgiState *st);
@@ -247,8 +255,8 @@ int bgi_setpalette(RsCtx *ctx, BgiState *st, ImgDoc *d, int colornum, int color)
 int bgi_setallpalette(RsCtx *ctx, BgiState *st, ImgDoc *d, const BgiPalette *p);
 /* setrgbpalette: colornum 0..15 is a palette entry; 16..63 is the VGA DAC
  * register of that EGA colour (every entry showing it changes), so
- * Borland's setrgbpalette(pal.colors[i], ...) idiom works. All 8 bits of
- * r, g, b are used (VGA keeps 6). */
+ * Borland's setrgbpalette(pal.colors[i], ...) idiom works. r, g, b are on
+ * the DAC's 0..63 scale (their low 6 bits; 63 is full intensity). */
 int bgi_setrgbpalette(RsCtx *ctx, BgiState *st, ImgDoc *d, int colornum, int r, int g, int b);
 void bgi_getpalette(const ImgDoc *d, BgiPalette *p);
 void bgi_getdefaultpalette(BgiPalette *p);

@@ -2,6 +2,7 @@
  * 8x8 font (or the outline-font hook for stroked fonts). */
 #include "bgi.h"
 #include "font8x8.h"
+#include "stroke_font.h"
 
 #include <math.h>
 #include <string.h>
@@ -27,14 +28,27 @@ static void cell_size(const BgiTextStyle *ts, int *cw, int *ch)
     *ch = h > FONT8X8_MAX_CELL ? FONT8X8_MAX_CELL : (int)h;
 }
 
+/* Stroked fonts are drawn with strokes when their table was built in;
+ * otherwise with the outline-font hook if one is installed. */
+static int use_strokes(const BgiState *st)
+{
+    return st->text.font != BGI_DEFAULT_FONT && bgi_stroke_available(st->text.font) &&
+           !(st->outline_first && st->outline);
+}
+
 static int use_hook(const BgiState *st)
 {
-    return st->text.font != BGI_DEFAULT_FONT && st->outline != NULL;
+    return st->text.font != BGI_DEFAULT_FONT && !use_strokes(st) && st->outline != NULL;
 }
 
 /* Width along the text and height of s, as 64-bit values. */
 static void measure(const BgiState *st, const char *s, long long *w, long long *h)
 {
+    if (use_strokes(st)) {
+        *w = bgi_stroke_width(&st->text, s);
+        *h = bgi_stroke_height(&st->text);
+        return;
+    }
     if (use_hook(st) && st->outline->measure) {
         int iw = 0, ih = 0;
         st->outline->measure(st->outline->ud, &st->text, s, &iw, &ih);
@@ -167,6 +181,25 @@ static int exact_box(const BgiState *st, double bx, double by, long long *X, lon
     return 1;
 }
 
+/* One stroke segment of the text box at (t->bx, t->by), to the device. */
+static void stroke_seg(void *ud, double u0, double v0, double u1, double v1)
+{
+    TextRuns *t = ud;
+    if (t->status != RS_OK)
+        return;
+    double a[2], b[2];
+    if (t->vertical) {
+        bgi_to_device(t->st, t->bx + v0, t->by + (double)t->len - u0, &a[0], &a[1]);
+        bgi_to_device(t->st, t->bx + v1, t->by + (double)t->len - u1, &b[0], &b[1]);
+    } else {
+        bgi_to_device(t->st, t->bx + u0, t->by + v0, &a[0], &a[1]);
+        bgi_to_device(t->st, t->bx + u1, t->by + v1, &b[0], &b[1]);
+    }
+    D2Pen pen = d2_pen(&t->p);
+    t->status = t->st->aa ? d2_line_wu(t->ctx, t->c, a[0], a[1], b[0], b[1], &t->p)
+                          : d2_line_f(t->ctx, t->c, a[0], a[1], b[0], b[1], &pen);
+}
+
 int bgi_outtextxy(RsCtx *ctx, BgiState *st, ImgDoc *d, int x, int y, const char *s)
 {
     RsCanvas c;
@@ -187,6 +220,11 @@ int bgi_outtextxy(RsCtx *ctx, BgiState *st, ImgDoc *d, int x, int y, const char 
                         st->text.horiz == BGI_RIGHT_TEXT ? bw : 0);
     long long by = y - (st->text.vert == BGI_CENTER_TEXT ? bh / 2 :
                         st->text.vert == BGI_BOTTOM_TEXT ? bh : 0);
+    if (use_strokes(st)) {
+        TextRuns t = {ctx, st, &c, p, (double)bx, (double)by, w, vert, RS_OK};
+        bgi_stroke_text(&st->text, s, stroke_seg, &t);
+        return t.status;
+    }
     int cw, ch;
     cell_size(&st->text, &cw, &ch);
     long long X, Y;

@@ -2,6 +2,7 @@
  * patterns, styles, viewport, CP, write modes, fills, text, images), the
  * transform path by golden hash, and bad input. */
 #include "bgi/bgi.h"
+#include "bgi/stroke_font.h"
 #include "check.h"
 #include "testpng.h"
 #include "bgi/font8x8.h"
@@ -159,7 +160,10 @@ static void test_colors_and_palette(void)
     /* setrgbpalette by DAC number: 20 is BROWN's, entry 6 */
     bgi_putpixel(ctx, &t.st, t.d, 2, 3, bgi_color_index(BGI_BROWN));
     CHECK_INT(bgi_setrgbpalette(ctx, &t.st, t.d, 20, 1, 2, 3), RS_OK);
-    CHECK(memcmp(rgb_at(&t, 2, 3), "\x01\x02\x03", 3) == 0);
+    /* components on the 0..63 DAC scale: 1, 2, 3 show as 4, 8, 12; 63 as 255 */
+    CHECK(memcmp(rgb_at(&t, 2, 3), "\x04\x08\x0c", 3) == 0);
+    CHECK_INT(bgi_setrgbpalette(ctx, &t.st, t.d, BGI_BROWN, 63, 42, 21 + 64), RS_OK);
+    CHECK(memcmp(rgb_at(&t, 2, 3), "\xff\xaa\x55", 3) == 0);
     BgiPalette pal;
     bgi_getpalette(t.d, &pal);
     CHECK_INT(pal.colors[6], -1);
@@ -479,11 +483,13 @@ static void test_text(void)
     bgi_setusercharsize(ctx, &t.st, 2, 1, 3, 1);
     CHECK_INT(bgi_textwidth(&t.st, "ab"), 32);
     CHECK_INT(bgi_textheight(&t.st, "ab"), 24);
-    /* stroked fonts without an outline renderer: the 8x8 font at the
-     * stand-in heights (TRIPLEX charsize 4 = 31, SMALL charsize 1 = 5) */
+    /* stroked fonts: Borland's heights (TRIPLEX charsize 4 = 31, SMALL
+     * charsize 1 = 5), as strokes or, without the stroke table, the 8x8
+     * font at those heights (rt_bgi_stroke.c tests the strokes) */
     bgi_settextstyle(ctx, &t.st, BGI_TRIPLEX_FONT, BGI_HORIZ_DIR, 4);
     CHECK_INT(bgi_textheight(&t.st, "x"), 31);
-    CHECK_INT(bgi_textwidth(&t.st, "xyz"), 93);
+    if (!bgi_stroke_available(BGI_TRIPLEX_FONT))
+        CHECK_INT(bgi_textwidth(&t.st, "xyz"), 93);
     bgi_settextstyle(ctx, &t.st, BGI_SMALL_FONT, BGI_HORIZ_DIR, 1);
     CHECK_INT(bgi_textheight(&t.st, "x"), 5);
     CHECK_INT(bgi_settextstyle(ctx, &t.st, 11, 0, 1), RS_ERR);
@@ -579,6 +585,7 @@ static void test_outline_hook(void)
     FakeFont ff = {0, 0, 0, 0, 0};
     BgiOutlineFont of = {fake_draw, fake_measure, &ff};
     t.st.outline = &of;
+    t.st.outline_first = true;
     bgi_setviewport(&t.ctx, &t.st, t.d, 5, 6, 39, 39, 1);
     /* the default font never uses the hook */
     bgi_outtextxy(&t.ctx, &t.st, t.d, 1, 2, "ab");

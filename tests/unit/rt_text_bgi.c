@@ -40,6 +40,7 @@ static void test_outtextxy(RsCtx *ctx, TxtFonts *f, TxtBgiHook *h)
     bgi_state_init(&st, 320, 200);
     bgi_initgraph(&st, d);
     st.outline = &h->hook;
+    st.outline_first = true;
     bgi_setcolor(&st, bgi_color_index(BGI_YELLOW));
     CHECK_INT(bgi_settextstyle(ctx, &st, BGI_GOTHIC_FONT, BGI_HORIZ_DIR, 4), RS_OK);
     CHECK_INT(bgi_setviewport(ctx, &st, d, 50, 40, 300, 190, 1), RS_OK);
