@@ -1,11 +1,45 @@
-# graphics.h: Borland's BGI API (graphics.h, conio.h/dos.h shims) over
-# runtime/bgi, so Turbo C lab programs compile and render headless.
+# bgi/: Borland's graphics.h for Turbo C programs (the gfxbgi library with
+# its conio.h, dos.h, ... in include/) and gfxcc, which compiles such a
+# program unchanged and runs it (docs/turboc.md).
 # Enabled from the top-level CMakeLists.txt with add_subdirectory(bgi).
 
-add_library(gfxbgi STATIC ${CMAKE_CURRENT_SOURCE_DIR}/graphics.c)
-target_include_directories(gfxbgi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+set(GFX_BGI_SRC graphics.c tc_session.c tc_console.c tc_keys.c tc_conio.c tc_stdlib.c tc_main.c)
+list(TRANSFORM GFX_BGI_SRC PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+add_library(gfxbgi STATIC ${GFX_BGI_SRC})
+target_include_directories(gfxbgi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(gfxbgi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(gfxbgi PRIVATE ${GFX_WARN})
 target_link_libraries(gfxbgi PUBLIC gfx_runtime)
+
+# gfxcc: it knows where the headers and libraries are (the build tree, or
+# ../share/gfxlab and ../lib/gfxlab beside an installed gfxcc).
+file(GLOB GFXCC_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gfxcc/*.c)
+add_executable(gfxcc ${GFXCC_SRC})
+set_target_properties(gfxcc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_compile_options(gfxcc PRIVATE ${GFX_WARN})
+target_include_directories(gfxcc PRIVATE ${CMAKE_SOURCE_DIR}/runtime)
+set(GFXCC_LINK ${PNG_LIBRARIES} ${ZLIB_LIBRARIES} ${GIF_LIBRARIES} ${JPEG_LIBRARIES}
+    ${FREETYPE_LIBRARIES})
+list(JOIN GFXCC_LINK "|" GFXCC_LINK)
+set(GFXCC_SAN "")
+if(GFX_SANITIZE)
+  set(GFXCC_SAN "-fsanitize=address,undefined")
+endif()
+target_compile_definitions(gfxcc PRIVATE
+  GFXCC_VERSION="${PROJECT_VERSION}"
+  GFXCC_INCLUDE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/include"
+  GFXCC_LIB_BGI="$<TARGET_FILE:gfxbgi>"
+  GFXCC_LIB_RUNTIME="$<TARGET_FILE:gfx_runtime>"
+  GFXCC_LINK_LIBS="${GFXCC_LINK}"
+  GFXCC_SAN_FLAGS="${GFXCC_SAN}"
+  GFXCC_SANITIZED=$<BOOL:${GFX_SANITIZE}>)
+# the sha256 of the report comes from the runtime's core
+target_link_libraries(gfxcc PRIVATE gfx_runtime)
+add_dependencies(gfxcc gfxbgi)
+
+install(TARGETS gfxcc RUNTIME DESTINATION bin)
+install(TARGETS gfxbgi gfx_runtime ARCHIVE DESTINATION lib/gfxlab)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION share/gfxlab/include)
 
 # A Turbo C style lab program (see example_lab1.c).
 add_executable(bgi_example_lab1 ${CMAKE_CURRENT_SOURCE_DIR}/example_lab1.c)

@@ -1,6 +1,9 @@
 /* graphics.c: Borland's graphics.h API over runtime/bgi, with the one
- * global state Turbo C's API implies (a screen, its BGI state, a context). */
+ * global state Turbo C's API implies (a screen, its BGI state, a context).
+ * Every call that changes the screen tells the session (tc.h), which keeps
+ * the screens the program shows. */
 #include "graphics.h"
+#include "tc.h"
 
 #include "bgi/bgi.h"
 #include "image/doc.h"
@@ -17,11 +20,21 @@ static struct {
     ImgDoc *doc;       /* the screen, NULL before initgraph */
     BgiState st;       /* the graphics state */
     int mode;          /* graphics mode of initgraph */
-    int kbhits;        /* kbhit calls so far */
+    bool textmode;     /* restorecrtmode: the screen is hidden until setgraphmode */
     struct palettetype defpal; /* getdefaultpalette's result */
 } g;
 
 /* {====== Helpers ======} */
+
+ImgDoc *tc_screen(void)
+{
+    return g.textmode ? NULL : g.doc;
+}
+
+RsCtx *tc_ctx(void)
+{
+    return &g.ctx;
+}
 
 static BgiColor to_color(int c)
 {
@@ -53,8 +66,12 @@ static void check(int r)
 
 static void open_screen(int w, int h)
 {
-    if (g.doc)
+    tc_session_start(NULL);
+    if (g.doc) {
+        tc_screen_closing();
         img_doc_free(&g.ctx, g.doc);
+    }
+    g.textmode = false;
     rs_ctx_init(&g.ctx);
     g.doc = img_doc_new(&g.ctx, w, h);
     bgi_state_init(&g.st, w, h);
@@ -63,6 +80,8 @@ static void open_screen(int w, int h)
         return;
     }
     bgi_initgraph(&g.st, g.doc);
+    tc_screen_opened();
+    tc_console_gotoxy(1, 1);
 }
 
 /* Screen size of a driver and mode (unknown pairs get 640x480). */
@@ -100,8 +119,12 @@ void initgraph(int *graphdriver, int *graphmode, const char *pathtodriver)
     g.mode = mode;
 }
 
-int initwindow(int width, int height)
+int initwindow(int width, int height, ...)
 {
+    if (width < 1 || height < 1 || width > 16384 || height > 16384) {
+        g.st.result = grError;
+        return -1;
+    }
     open_screen(width, height);
     g.mode = VGAHI;
     return g.doc ? 0 : -1;
@@ -111,15 +134,11 @@ void closegraph(void)
 {
     if (!g.doc)
         return;
-    const char *path = getenv("GFX_BGI_OUT");
-    RsImage *im = img_doc_composite(&g.ctx, g.doc);
-    if (!im || png_save(&g.ctx, path && *path ? path : "graphics.png", im, NULL) != RS_OK) {
-        fprintf(stderr, "closegraph: %s\n", g.ctx.err);
+    if (tc_screen_closing() != 0)
         g.st.result = grIOerror;
-    }
-    rs_image_free(&g.ctx, im);
     img_doc_free(&g.ctx, g.doc);
     g.doc = NULL;
+    g.textmode = false;
 }
 
 void detectgraph(int *graphdriver, int *graphmode)
@@ -140,8 +159,10 @@ char *grapherrormsg(int errorcode)
 
 void graphdefaults(void)
 {
-    if (ready())
+    if (ready()) {
         bgi_graphdefaults(&g.st, g.doc);
+        tc_touch();
+    }
 }
 
 int getgraphmode(void)
@@ -157,12 +178,23 @@ void setgraphmode(int mode)
         g.st.result = grInvalidMode;
         return;
     }
+    if (!g.textmode)
+        tc_clearing();
+    g.textmode = false;
     bgi_initgraph(&g.st, g.doc);
+    tc_screen_opened();
+    tc_console_gotoxy(1, 1);
     g.mode = mode;
 }
 
+/* Back to text mode: the screen is kept and hidden until setgraphmode. */
 void restorecrtmode(void)
 {
+    if (!g.doc || g.textmode)
+        return;
+    tc_screen_closing();
+    g.textmode = true;
+    tc_console_gotoxy(1, 1);
 }
 
 int getmaxmode(void)
@@ -272,14 +304,22 @@ void getviewsettings(struct viewporttype *viewport)
 
 void cleardevice(void)
 {
-    if (ready())
-        bgi_cleardevice(&g.st, g.doc);
+    if (!ready())
+        return;
+    tc_clearing();
+    bgi_cleardevice(&g.st, g.doc);
 }
 
 void clearviewport(void)
 {
-    if (ready())
-        bgi_clearviewport(&g.st, g.doc);
+    if (!ready())
+        return;
+    if (g.st.vp_left == 0 && g.st.vp_top == 0 && g.st.vp_right == g.doc->w - 1 &&
+        g.st.vp_bottom == g.doc->h - 1)
+        tc_clearing();
+    else
+        tc_touch();
+    bgi_clearviewport(&g.st, g.doc);
 }
 
 void moveto(int x, int y)
@@ -316,8 +356,10 @@ int getcolor(void)
 
 void setbkcolor(int color)
 {
-    if (ready())
+    if (ready()) {
         bgi_setbkcolor(&g.st, g.doc, to_color(color));
+        tc_touch();
+    }
 }
 
 int getbkcolor(void)
@@ -332,8 +374,10 @@ int getmaxcolor(void)
 
 void setpalette(int colornum, int color)
 {
-    if (ready())
+    if (ready()) {
         check(bgi_setpalette(&g.ctx, &g.st, g.doc, colornum, color));
+        tc_touch();
+    }
 }
 
 void setallpalette(const struct palettetype *palette)
@@ -345,12 +389,15 @@ void setallpalette(const struct palettetype *palette)
     for (int i = 0; i < 16; i++)
         p.colors[i] = palette->colors[i];
     check(bgi_setallpalette(&g.ctx, &g.st, g.doc, &p));
+    tc_touch();
 }
 
 void setrgbpalette(int colornum, int red, int green, int blue)
 {
-    if (ready())
+    if (ready()) {
         check(bgi_setrgbpalette(&g.ctx, &g.st, g.doc, colornum, red, green, blue));
+        tc_touch();
+    }
 }
 
 void getpalette(struct palettetype *palette)
@@ -384,7 +431,7 @@ int getpalettesize(void)
 
 void setlinestyle(int linestyle, unsigned upattern, int thickness)
 {
-    check(bgi_setlinestyle(&g.ctx, &g.st, linestyle, upattern, thickness));
+    check(bgi_setlinestyle_borland(&g.ctx, &g.st, linestyle, upattern, thickness));
 }
 
 void getlinesettings(struct linesettingstype *lineinfo)
@@ -445,8 +492,10 @@ void getarccoords(struct arccoordstype *arccoords)
 
 void putpixel(int x, int y, int color)
 {
-    if (ready())
+    if (ready()) {
         check(bgi_putpixel(&g.ctx, &g.st, g.doc, x, y, to_color(color)));
+        tc_touch();
+    }
 }
 
 unsigned getpixel(int x, int y)
@@ -457,8 +506,10 @@ unsigned getpixel(int x, int y)
 /* Call a drawing function with the global state when there is a screen. */
 #define DRAW(call)                                                                       \
     do {                                                                                 \
-        if (ready())                                                                     \
+        if (ready()) {                                                                   \
             check(call);                                                                 \
+            tc_touch();                                                                  \
+        }                                                                                \
     } while (0)
 
 void line(int x1, int y1, int x2, int y2)
@@ -578,6 +629,7 @@ void putimage(int left, int top, const void *bitmap, int op)
     RsImage px = {w, h, (size_t)w * 4, (uint8_t *)(b + 4 + n), false};
     BgiImage im = {w, h, &px, (uint8_t *)(b + 4)};
     check(bgi_putimage(&g.ctx, &g.st, g.doc, left, top, &im, op));
+    tc_touch();
 }
 
 /* {====== Text ======} */
@@ -626,21 +678,4 @@ int textheight(const char *textstring)
 int textwidth(const char *textstring)
 {
     return bgi_textwidth(&g.st, textstring);
-}
-
-/* {====== conio.h / dos.h ======} */
-
-int getch(void)
-{
-    return 27;
-}
-
-int kbhit(void)
-{
-    return ++g.kbhits > 100;
-}
-
-void delay(unsigned milliseconds)
-{
-    (void)milliseconds;
 }

@@ -38,7 +38,9 @@ need_pkgs \
     libgif-dev /usr/include/gif_lib.h  libjpeg-dev /usr/include/jpeglib.h \
     libfreetype-dev /usr/include/freetype2/ft2build.h \
     libedit-dev /usr/include/editline/readline.h \
-    fonts-dejavu-core /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
+    fonts-dejavu-core /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf \
+    hershey-fonts-data /usr/share/hershey-fonts/rowmant.jhf \
+    g++ g++  bubblewrap bwrap
 
 JOBS=$(nproc 2>/dev/null || echo 2)
 cmake -S "$GFX_ROOT" -B "$GFX_BUILD" -DCMAKE_BUILD_TYPE=${GFX_BUILD_TYPE:-RelWithDebInfo} \

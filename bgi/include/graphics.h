@@ -6,16 +6,26 @@
  * (runtime/bgi/bgi.h, semantics in docs/bgi.md).
  *
  * initgraph gives a 640x480 16-colour screen (DETECT = VGA/VGAHI; the VGA,
- * EGA and CGA modes get their own sizes); initwindow(w, h) any size.
- * closegraph writes the screen as a PNG to the file named by the
- * environment variable GFX_BGI_OUT (default "graphics.png").
- * Colours are palette indices 0..15 (other ints use their low 4 bits), or
- * COLOR(r, g, b) for a direct colour. getch, kbhit and delay do not wait:
- * getch returns 27 (Esc), kbhit returns 0 for its first 100 calls and then
- * 1, so "while (!kbhit())" animations end.
+ * EGA and CGA modes get their own sizes); initwindow(w, h) any size
+ * (WinBGIm's title and position arguments are accepted and ignored).
+ * Every screen the program shows is kept (NAME-1.png, ..., NAME.png, and
+ * NAME.gif when it animates; docs/turboc.md): when it waits for a key,
+ * clears the screen, closes the graphics or ends. Colours are palette
+ * indices 0..15 (other ints use their low 4 bits), or COLOR(r, g, b) for a
+ * direct colour. getch, kbhit and delay run on a virtual clock with
+ * scripted keys (conio.h, dos.h).
  *
- * The state is global, as in Turbo C; the library is not thread-safe.
+ * As Turbo C programs expect, this header also brings in stdio.h, stdlib.h
+ * and math.h (with M_PI). The state is global, as in Turbo C; the library
+ * is not thread-safe.
  */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -34,8 +44,11 @@ enum graphics_errors { grOk = 0, grNoInitGraph = -1, grNotDetected = -2, grFileN
                        grInvalidMode = -10, grError = -11, grIOerror = -12, grInvalidFont = -13,
                        grInvalidFontNum = -14, grInvalidDeviceNum = -15,
                        grInvalidVersion = -18 };
+#ifndef GFX_TC_COLORS
+#define GFX_TC_COLORS /* conio.h has the same enum */
 enum COLORS { BLACK, BLUE, GREEN, CYAN, RED, MAGENTA, BROWN, LIGHTGRAY, DARKGRAY, LIGHTBLUE,
               LIGHTGREEN, LIGHTCYAN, LIGHTRED, LIGHTMAGENTA, YELLOW, WHITE };
+#endif
 enum CGA_COLORS { CGA_LIGHTGREEN = 1, CGA_LIGHTRED = 2, CGA_YELLOW = 3, CGA_LIGHTCYAN = 1,
                   CGA_LIGHTMAGENTA = 2, CGA_WHITE = 3, CGA_GREEN = 1, CGA_RED = 2,
                   CGA_BROWN = 3, CGA_CYAN = 1, CGA_MAGENTA = 2, CGA_LIGHTGRAY = 3 };
@@ -72,7 +85,7 @@ struct arccoordstype { int x, y, xstart, ystart, xend, yend; };
 
 /* System */
 void initgraph(int *graphdriver, int *graphmode, const char *pathtodriver);
-int initwindow(int width, int height);
+int initwindow(int width, int height, ...);
 void closegraph(void);
 void detectgraph(int *graphdriver, int *graphmode);
 int graphresult(void);
@@ -167,7 +180,7 @@ void gettextsettings(struct textsettingstype *texttypeinfo);
 int textheight(const char *textstring);
 int textwidth(const char *textstring);
 
-/* conio.h / dos.h companions that lab programs use */
+/* conio.h / dos.h companions that lab programs use with graphics.h */
 int getch(void);
 int kbhit(void);
 void delay(unsigned milliseconds);
