@@ -298,7 +298,7 @@ void gettime(struct time *t)
     t->ti_hund = 0;
 }
 
-void getdate(struct date *d)
+void gfx_tc_getdate(struct date *d)
 {
     time_t now = time(NULL);
     struct tm tm;

@@ -137,20 +137,22 @@ static void take_error(const char *line, CcError *e)
         *nl = 0;
 }
 
-/* Run argv, copying its stderr to ours and noting the first error. */
-static int run_compiler(char *const argv[], CcError *e, bool verbose)
+/* Run argv, keeping its stderr in *diag (the caller frees it) and noting
+ * the first error. Returns its exit status (127: it could not run). */
+static int run_compiler(char *const argv[], CcError *e, bool verbose, char **diag)
 {
     if (verbose) {
         for (int i = 0; argv[i]; i++)
             fprintf(stderr, "%s%s", i ? " " : "", argv[i]);
         fputc('\n', stderr);
     }
+    *diag = NULL;
     int fds[2];
     if (pipe(fds) != 0)
-        return -1;
+        return 127;
     pid_t pid = fork();
     if (pid < 0)
-        return -1;
+        return 127;
     if (pid == 0) {
         dup2(fds[1], 2);
         close(fds[0]);
@@ -161,10 +163,17 @@ static int run_compiler(char *const argv[], CcError *e, bool verbose)
     }
     close(fds[1]);
     FILE *f = fdopen(fds[0], "r");
+    size_t n = 0;
     char line[4096];
     while (f && fgets(line, sizeof line, f)) {
-        fputs(line, stderr);
         take_error(line, e);
+        size_t k = strlen(line);
+        char *d = realloc(*diag, n + k + 1);
+        if (!d)
+            continue;
+        memcpy(d + n, line, k + 1);
+        n += k;
+        *diag = d;
     }
     if (f)
         fclose(f);
@@ -337,6 +346,51 @@ static void push(char **argv, int *n, const char *s)
     argv[(*n)++] = (char *)s;
 }
 
+/* Borland C++ kept a for loop's variable alive after the loop. When g++
+ * says a name is not declared, try again with such declarations hoisted
+ * before their loops (cc_hoist_for); keep whichever build worked, and the
+ * first one's diagnostics if neither did. */
+static int retry_old_for_scope(const CcOptions *o, const char *dir, char **argv, int src_at,
+                               CcError *e, char **diag, int r)
+{
+    char *text = cc_hoist_for(o->source);
+    if (!text)
+        return r;
+    char copy[4200], quote[4200];
+    fmt(copy, sizeof copy, "%s/old-for-scope.cpp", dir);
+    const char *slash = strrchr(o->source, '/');
+    fmt(quote, sizeof quote, "-iquote%.*s", slash ? (int)(slash - o->source) : 1,
+        slash ? o->source : ".");
+    FILE *f = fopen(copy, "w");
+    bool ok = f && fputs(text, f) >= 0;
+    if (f && fclose(f) != 0)
+        ok = false;
+    free(text);
+    if (!ok)
+        return r;
+    /* the source's folder is searched first for "..." includes, as before */
+    char *args[170];
+    int n = 0;
+    for (int i = 0; argv[i]; i++) {
+        if (i == src_at)
+            args[n++] = quote;
+        args[n++] = i == src_at ? copy : argv[i];
+    }
+    args[n] = NULL;
+    CcError e2;
+    memset(&e2, 0, sizeof e2);
+    char *diag2;
+    int r2 = run_compiler(args, &e2, o->verbose, &diag2);
+    if (r2 == 0) {
+        free(*diag);
+        *diag = diag2;
+        memset(e, 0, sizeof *e);
+        return 0;
+    }
+    free(diag2);
+    return r;
+}
+
 int cc_build(const CcOptions *o, const CcPaths *p, const char *dir, const char *exe, CcError *e)
 {
     memset(e, 0, sizeof *e);
@@ -375,6 +429,7 @@ int cc_build(const CcOptions *o, const CcPaths *p, const char *dir, const char *
     push(argv, &n, header);
     for (int i = 0; i < o->ncc_args && n < 120; i++)
         push(argv, &n, o->cc_args[i]);
+    int src_at = n;
     push(argv, &n, o->source);
     push(argv, &n, "-x");
     push(argv, &n, "none");
@@ -390,7 +445,13 @@ int cc_build(const CcOptions *o, const CcPaths *p, const char *dir, const char *
     push(argv, &n, "-o");
     push(argv, &n, exe);
     argv[n] = NULL;
-    int r = run_compiler(argv, e, o->verbose);
+    char *diag;
+    int r = run_compiler(argv, e, o->verbose, &diag);
+    if (r != 0 && r != 127 && cxx && diag && strstr(diag, "was not declared in this scope"))
+        r = retry_old_for_scope(o, dir, argv, src_at, e, &diag, r);
+    if (diag)
+        fputs(diag, stderr);
+    free(diag);
     if (r == 0)
         return CC_OK;
     if (!e->message[0])

@@ -220,3 +220,159 @@ bool cc_scan_declares(const CcScan *sc, const char *name)
             return true;
     return false;
 }
+
+/* {====== Borland C++'s for-scope ======} */
+
+static const char *const for_types[] = {"int", "unsigned", "signed", "long", "short", "char",
+                                        "float", "double", "register", "const", NULL};
+
+static const char *skip_space(const char *p, const char *end)
+{
+    while (p < end && isspace((unsigned char)*p))
+        p++;
+    return p;
+}
+
+static size_t ident_len(const char *p, const char *end)
+{
+    size_t n = 0;
+    if (p < end && (isalpha((unsigned char)*p) || *p == '_'))
+        while (p + n < end && (isalnum((unsigned char)p[n]) || p[n] == '_'))
+            n++;
+    return n;
+}
+
+/* At p (just after "for"): "( TYPE name = e, name2 = e2;" with plain
+ * declarators? Then the declaration to hoist goes to decl and *init_at is
+ * where the names start (the type words are dropped from the loop). */
+static bool for_decl(const char *p, const char *end, char *decl, size_t cap,
+                     const char **init_at, const char **init_end)
+{
+    p = skip_space(p, end);
+    if (p >= end || *p != '(')
+        return false;
+    const char *q = skip_space(p + 1, end), *types = q;
+    size_t n;
+    int ntypes = 0;
+    while ((n = ident_len(q, end)) > 0 && in_list(for_types, q, n)) {
+        q = skip_space(q + n, end);
+        ntypes++;
+    }
+    if (ntypes == 0)
+        return false;
+    size_t tlen = (size_t)(q - types), len = 0;
+    if (tlen + 2 >= cap)
+        return false;
+    memcpy(decl, types, tlen);
+    len = tlen;
+    *init_at = q;
+    int depth = 0;
+    for (bool want_name = true; q < end; q++) {
+        if (want_name) {
+            q = skip_space(q, end);
+            n = ident_len(q, end);
+            if (n == 0 || len + n + 3 >= cap)
+                return false;
+            if (len > tlen)
+                decl[len++] = ',';
+            memcpy(decl + len, q, n);
+            len += n;
+            q = skip_space(q + n, end);
+            if (q >= end || (*q != '=' && *q != ';' && *q != ','))
+                return false; /* a pointer, an array, a range for, ...: left alone */
+            want_name = false;
+        }
+        if (*q == '(' || *q == '[')
+            depth++;
+        else if (*q == ')' || *q == ']')
+            depth--;
+        else if (depth == 0 && *q == ',')
+            want_name = true;
+        else if (depth == 0 && *q == ';') {
+            decl[len++] = ';';
+            decl[len++] = ' ';
+            decl[len] = 0;
+            *init_end = q;
+            return true;
+        } else if (*q == '{' || *q == '}' || depth < 0)
+            return false;
+    }
+    return false;
+}
+
+static int append(char **out, size_t *n, size_t *cap, const char *s, size_t k)
+{
+    if (*n + k + 1 > *cap) {
+        size_t c = *cap ? *cap * 2 : 65536;
+        while (c < *n + k + 1)
+            c *= 2;
+        char *t = realloc(*out, c);
+        if (!t)
+            return -1;
+        *out = t;
+        *cap = c;
+    }
+    memcpy(*out + *n, s, k);
+    *n += k;
+    (*out)[*n] = 0;
+    return 0;
+}
+
+char *cc_hoist_for(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    char *src = malloc(MAX_SOURCE);
+    size_t len = src ? fread(src, 1, MAX_SOURCE - 1, f) : 0;
+    fclose(f);
+    if (!src)
+        return NULL;
+    const char *p = src, *end = src + len, *copied = src;
+    char *out = NULL, decl[512];
+    size_t n = 0, cap = 0;
+    int changed = 0;
+    char head[4200];
+    snprintf(head, sizeof head, "#line 1 \"%s\"\n", path);
+    append(&out, &n, &cap, head, strlen(head));
+    bool line_start = true;
+    while (p < end) {
+        const char *s = skip_literal(p, end);
+        if (s != p) {
+            p = s;
+            continue;
+        }
+        if (*p == '\n')
+            line_start = true;
+        if (isspace((unsigned char)*p)) {
+            p++;
+            continue;
+        }
+        if (*p == '#' && line_start) {
+            while (p < end && *p != '\n')
+                p += *p == '\\' && p + 1 < end ? 2 : 1;
+            continue;
+        }
+        line_start = false;
+        size_t k = ident_len(p, end);
+        const char *init, *init_end;
+        if (k == 3 && memcmp(p, "for", 3) == 0 && (p == src || !isalnum((unsigned char)p[-1])) &&
+            for_decl(p + 3, end, decl, sizeof decl, &init, &init_end)) {
+            append(&out, &n, &cap, copied, (size_t)(p - copied));
+            append(&out, &n, &cap, decl, strlen(decl));
+            append(&out, &n, &cap, p, (size_t)(strchr(p, '(') + 1 - p));
+            copied = init;
+            changed++;
+            p = init_end;
+            continue;
+        }
+        p += k ? k : 1;
+    }
+    append(&out, &n, &cap, copied, (size_t)(end - copied));
+    free(src);
+    if (!changed) {
+        free(out);
+        return NULL;
+    }
+    return out;
+}

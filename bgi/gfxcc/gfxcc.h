@@ -63,6 +63,11 @@ typedef struct CcScan {
 int cc_scan_file(const char *path, CcScan *sc, char *err, size_t cap);
 void cc_scan_free(CcScan *sc);
 bool cc_scan_declares(const CcScan *sc, const char *name);
+/* Borland C++'s old for-scope: the source with each "for (int i = 0; ..."
+ * turned into "int i; for (i = 0; ..." on the same line (a #line keeps the
+ * file's name), so i lives on after the loop. NULL when nothing changed or
+ * the file cannot be read; the caller frees it. */
+char *cc_hoist_for(const char *path);
 
 /* {====== cc_build.c ======} */
 

@@ -44,7 +44,9 @@ void outportb(int portid, unsigned char value);
 #define inport(p) ((int)inportb(p))
 #define outport(p, v) outportb((p), (unsigned char)(v))
 void gettime(struct time *timep);
-void getdate(struct date *datep);
+/* Turbo C's getdate (POSIX has another one) */
+#define getdate gfx_tc_getdate
+void gfx_tc_getdate(struct date *datep);
 #define enable() ((void)0)
 #define disable() ((void)0)
 #define MK_FP(seg, ofs) ((void *)(((unsigned long)(seg) << 4) + (unsigned long)(ofs)))
