@@ -57,3 +57,17 @@ add_test(NAME bgi/example_lab1 COMMAND bgi_example_lab1
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(bgi/example_lab1 PROPERTIES
                      ENVIRONMENT "GFX_BGI_OUT=${CMAKE_CURRENT_BINARY_DIR}/example_lab1.png")
+
+# Turbo C lab programs (tests/turboc/programs): each compiled and run with
+# gfxcc, its screens, frames and text checked by tc_runner against the
+# expectations in its first comment.
+add_executable(tc_runner ${CMAKE_SOURCE_DIR}/tests/turboc/tc_runner.c)
+target_compile_options(tc_runner PRIVATE ${GFX_WARN})
+target_include_directories(tc_runner PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit)
+target_link_libraries(tc_runner PRIVATE gfx_runtime)
+file(GLOB GFX_TC_PROGRAMS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/turboc/programs/*)
+foreach(program ${GFX_TC_PROGRAMS})
+  get_filename_component(name ${program} NAME)
+  add_test(NAME turboc/${name} COMMAND tc_runner $<TARGET_FILE:gfxcc> ${program}
+           ${CMAKE_CURRENT_BINARY_DIR}/turboc-out/${name})
+endforeach()

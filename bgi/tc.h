@@ -55,9 +55,11 @@ void tc_clearing(void);
 uint64_t tc_now(void);
 /* delay(ms): time passes (a frame of the animation). */
 void tc_delay(unsigned ms);
-/* The program waits for a key until time `until`: the screen is kept and
- * the clock moves on. */
-void tc_wait_key(uint64_t until);
+/* The program waits for a key until time `until`: the clock moves on and,
+ * if keep, the screen is kept. */
+void tc_wait_key(uint64_t until, bool keep);
+/* Keep the screen now if it was drawn on (getche: after the echo). */
+void tc_keep_screen(void);
 /* A kbhit poll: 1 ms passes, so busy-waiting loops see time go by. */
 void tc_poll(void);
 

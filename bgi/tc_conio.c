@@ -15,28 +15,36 @@ static int ungot = -1; /* ungetch's key */
 
 /* {====== Keyboard ======} */
 
-int getch(void)
+/* The next key; the screen waited on is kept first, or (getche) after
+ * the key's echo. */
+static int read_key(bool echo)
 {
     tc_session_start(NULL);
-    if (ungot >= 0) {
-        int c = ungot;
-        ungot = -1;
-        return c;
+    int c = ungot;
+    ungot = -1;
+    if (c < 0) {
+        uint64_t at;
+        tc_keys_peek(&at);
+        tc_wait_key(at, !echo);
+        c = tc_keys_take();
     }
-    uint64_t at;
-    tc_keys_peek(&at);
-    tc_wait_key(at);
-    return tc_keys_take();
+    if (echo && c > 0) {
+        char ch = (char)c;
+        tc_console_write(&ch, 1, true, false);
+    }
+    if (echo)
+        tc_keep_screen();
+    return c;
+}
+
+int getch(void)
+{
+    return read_key(false);
 }
 
 int getche(void)
 {
-    int c = getch();
-    if (c > 0) {
-        char ch = (char)c;
-        tc_console_write(&ch, 1, true, false);
-    }
-    return c;
+    return read_key(true);
 }
 
 int kbhit(void)

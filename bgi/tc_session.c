@@ -59,6 +59,7 @@ static struct {
     long gif_cs;              /* hundredths encoded so far */
     bool gif_dirty;           /* drawn on since the pending frame was taken */
     long nframes;
+    long delay_frames;        /* frames that began at a delay */
     RsCtx ctx;                /* for encoding (the screen has its own) */
 } s;
 
@@ -120,6 +121,8 @@ static void read_settings(const char *argv0)
     s.status_fd = (int)env_long("GFX_TC_STATUS_FD", -1, 0, 1 << 20);
 }
 
+static void status_line(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
 static void load_keys(void)
 {
     const char *text = getenv("GFX_TC_KEYS"), *file = getenv("GFX_TC_KEYS_FILE");
@@ -132,21 +135,21 @@ static void load_keys(void)
             buf[n] = 0;
         else {
             fprintf(stderr, "gfxcc: cannot read the key file '%s': %s\n", file, strerror(errno));
-            exit(64);
+            _exit(64);
         }
         fclose(f);
         text = buf;
     }
     if (tc_keys_load(text, err, sizeof err) != 0) {
         fprintf(stderr, "gfxcc: %s\n", err);
-        exit(64);
+        status_line("usage\t%s", err);
+        _exit(64);
     }
     free(buf);
 }
 
 /* {====== The status channel ======} */
 
-static void status_line(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 static void status_line(const char *fmt, ...)
 {
     if (s.status_fd < 0)
@@ -261,6 +264,8 @@ static int keep_screen(void)
     return r;
 }
 
+static void final_frame(void);
+
 void tc_touch(void)
 {
     s.dirty = s.gif_dirty = true;
@@ -275,6 +280,7 @@ void tc_screen_opened(void)
 
 int tc_screen_closing(void)
 {
+    final_frame();
     return keep_screen();
 }
 
@@ -339,6 +345,7 @@ static void frame(uint64_t ms)
 
 void tc_delay(unsigned ms)
 {
+    bool fresh = !s.pending || s.gif_dirty;
     if (ms == 0)
         return;
     if (s.real_time) {
@@ -350,14 +357,21 @@ void tc_delay(unsigned ms)
     if (ms >= LONG_PAUSE_MS)
         keep_screen();
     frame(ms);
+    s.delay_frames += fresh && tc_screen();
     s.delayed = true;
     advance(ms);
 }
 
-void tc_wait_key(uint64_t until)
+void tc_keep_screen(void)
+{
+    keep_screen();
+}
+
+void tc_wait_key(uint64_t until, bool keep)
 {
     tc_console_flush();
-    keep_screen();
+    if (keep)
+        keep_screen();
     if (until <= s.now)
         return;
     if (s.pending)
@@ -374,11 +388,21 @@ void tc_poll(void)
 
 /* {====== The end ======} */
 
+/* The screen the animation ended on, shown for a second (closegraph or
+ * the end of the program). */
+static void final_frame(void)
+{
+    if (s.pending && s.gif_dirty && tc_screen() && s.delay_frames >= 2 &&
+        s.nframes < s.max_frames)
+        frame(1000);
+}
+
+/* An animation is two different screens shown by delay or more; a single
+ * delay (a pause) makes none. */
 static void finish_gif(void)
 {
-    if (s.pending && s.gif_dirty && tc_screen())
-        frame(1000); /* the screen the animation ended on */
-    if (s.pending && s.gif) {
+    final_frame();
+    if (s.gif && s.delay_frames >= 2) {
         flush_pending();
         if (gif_enc_close(s.gif) == RS_OK) {
             char path[4400];
@@ -424,6 +448,12 @@ void tc_finish(void)
     finish_gif();
     finish_screens();
     tc_console_save();
+    struct rusage ru;
+    if (getrusage(RUSAGE_SELF, &ru) == 0)
+        status_line("rusage\t%.6f\t%ld",
+                    (double)ru.ru_utime.tv_sec + (double)ru.ru_utime.tv_usec / 1e6 +
+                        (double)ru.ru_stime.tv_sec + (double)ru.ru_stime.tv_usec / 1e6,
+                    ru.ru_maxrss);
     rs_image_free(&s.ctx, s.last);
     s.last = NULL;
     s.finished = true;

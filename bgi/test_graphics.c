@@ -1,9 +1,11 @@
-/* Tests of the graphics.h C API (global state, buffers, PNG on closegraph). */
+/* Tests of the graphics.h C API (global state, buffers, the screens kept
+ * at closegraph, the virtual keyboard). */
 #include "check.h"
 #include "graphics.h"
 
 #include <stdlib.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 static void test_before_init(void)
@@ -52,32 +54,57 @@ static void test_basics(void)
     setlinestyle(9, 0, 1);
     CHECK_INT(graphresult(), grError);
     CHECK_INT(textwidth("abc"), 24);
+    /* no key script: a key read waits 3 s of virtual time, then gets Esc;
+     * kbhit polls take 1 ms each, so the 3000th after that sees the next */
     CHECK_INT(kbhit(), 0);
     CHECK_INT(getch(), 27);
-    int hits = 0;
-    for (int i = 0; i < 200; i++)
-        hits += kbhit();
-    CHECK(hits > 0);
+    int first = 0;
+    for (int i = 1; i <= 4000 && !first; i++)
+        if (kbhit())
+            first = i;
+    CHECK_INT(first, 3000);
+    CHECK_INT(getch(), 27);
 }
 
+/* closegraph keeps the screen it closes (the getch above kept one). */
 static void test_closegraph_png(void)
 {
-    setenv("GFX_BGI_OUT", "bgi_test_graphics.png", 1);
-    unlink("bgi_test_graphics.png");
+    unlink("bgi_test_graphics-2.png");
+    putpixel(1, 1, WHITE);
     closegraph();
+    CHECK_INT(graphresult(), grOk);
     struct stat sb;
-    CHECK(stat("bgi_test_graphics.png", &sb) == 0 && sb.st_size > 100);
-    unlink("bgi_test_graphics.png");
-    /* a window of any size */
-    CHECK_INT(initwindow(320, 200), 0);
+    CHECK(stat("bgi_test_graphics-1.png", &sb) == 0 && sb.st_size > 100);
+    CHECK(stat("bgi_test_graphics-2.png", &sb) == 0 && sb.st_size > 100);
+    /* a window of any size (WinBGIm's title is accepted) */
+    CHECK_INT(initwindow(320, 200, "title"), 0);
     CHECK_INT(getmaxx(), 319);
-    setenv("GFX_BGI_OUT", "no-such-dir/x.png", 1);
-    closegraph();
-    CHECK_INT(graphresult(), grIOerror);
+    CHECK_INT(initwindow(0, 200), -1);
+    CHECK_INT(graphresult(), grError);
+}
+
+/* A screen that cannot be written: closegraph says grIOerror. */
+static void test_closegraph_error(void)
+{
+    pid_t pid = fork();
+    if (pid == 0) {
+        setenv("GFX_TC_OUT", "no-such-dir", 1);
+        int gd = DETECT, gm;
+        initgraph(&gd, &gm, "");
+        circle(10, 10, 5);
+        closegraph();
+        _exit(graphresult() == grIOerror ? 0 : 1);
+    }
+    int st;
+    CHECK(waitpid(pid, &st, 0) == pid && WIFEXITED(st) && WEXITSTATUS(st) == 0);
 }
 
 int main(void)
 {
+    setenv("GFX_TC_OUT", ".", 1);
+    setenv("GFX_TC_NAME", "bgi_test_graphics", 1);
+    unsetenv("GFX_BGI_OUT");
+    test_closegraph_error();
     test_before_init();
     test_basics();
     test_closegraph_png();

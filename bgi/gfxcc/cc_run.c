@@ -464,6 +464,17 @@ void cc_run(const CcOptions *o, const char *exe, const char *out_dir, CcResult *
     r->cpu_seconds = (double)ru.ru_utime.tv_sec + (double)ru.ru_utime.tv_usec / 1e6 +
                      (double)ru.ru_stime.tv_sec + (double)ru.ru_stime.tv_usec / 1e6;
     r->peak_memory = (long long)ru.ru_maxrss * 1024;
+    /* under bubblewrap the program is not our child: it reports its own use */
+    p->status[p->nstatus] = 0;
+    const char *ru_line = strstr(p->status, "rusage\t");
+    double cpu;
+    long rss;
+    if (ru_line && sscanf(ru_line, "rusage\t%lf\t%ld", &cpu, &rss) == 2) {
+        if (cpu > r->cpu_seconds)
+            r->cpu_seconds = cpu;
+        if (rss * 1024ll > r->peak_memory)
+            r->peak_memory = rss * 1024ll;
+    }
     judge(o, st, timed_out, p);
     collect_outputs(out_dir, snap, nsnap, p);
     output_total_limit(o, out_dir, r);
