@@ -4,6 +4,7 @@
    pixel: bar3d_chart.png 100 350 ffffff
    pixel: bar3d_chart.png 175 310 ffffff
    status: ok
+   sha256: bar3d_chart.png 564e49efe1d857f413302d364babb89bc49293f91f47923b3d2c4a3fcf4c423e
 */
 #include <graphics.h>
 #include <conio.h>

@@ -4,6 +4,7 @@
    status: ok
    pixel: messy_winbgim.png 50 250 55ffff
    report: "width": 400, "height": 300
+   sha256: messy_winbgim.png 54e5597940ea2335baf1fad2f1fe3463da3acc242bd524a69c090352384ff915
 */
 #include <graphics.h>
 #include <stdlib.h>

@@ -6,6 +6,7 @@
    pixel: shapes_labels.png 350 150 ffffff
    pixel: shapes_labels.png 0 0 aaaaaa
    pixel: shapes_labels.png 300 300 000000
+   sha256: shapes_labels.png 314685d247000b69c1a834e9ead5d614c373bf10c95073f7b35718afb58b59a5
 */
 #include <stdio.h>
 #include <conio.h>
