@@ -70,4 +70,5 @@ foreach(program ${GFX_TC_PROGRAMS})
   get_filename_component(name ${program} NAME)
   add_test(NAME turboc/${name} COMMAND tc_runner $<TARGET_FILE:gfxcc> ${program}
            ${CMAKE_CURRENT_BINARY_DIR}/turboc-out/${name})
+  set_tests_properties(turboc/${name} PROPERTIES ENVIRONMENT "GFX_GFXLAB=$<TARGET_FILE:gfxlab>")
 endforeach()

@@ -16,6 +16,9 @@
  *   differ: F G         they do not
  *   sha256: F HEX       the SHA-256 of F's pixels (RGBA, rows top first)
  *   report: TEXT        the report contains TEXT
+ *   script: S F         run the gfxlab script S (beside the program; gfxlab
+ *                       is $GFX_GFXLAB) with output folder OUTDIR/script
+ *                       and check that it wrote F there
  *
  *   tc_runner GFXCC PROGRAM OUTDIR
  */
@@ -128,6 +131,23 @@ static int run_gfxcc(char **argv, const char *stdin_text)
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
+/* The same calls from a script, into dir/script. */
+static void run_script(const char *dir, const char *script, const char *file)
+{
+    const char *gfxlab = getenv("GFX_GFXLAB");
+    char path[8400], out[4200], cmd[17000];
+    const char *slash = strrchr(prog, '/');
+    snprintf(path, sizeof path, "%.*s/%s", slash ? (int)(slash - prog) : 1, slash ? prog : ".",
+             script);
+    snprintf(out, sizeof out, "%s/script", dir);
+    snprintf(cmd, sizeof cmd, "'%s' '%s' -o '%s'", gfxlab ? gfxlab : "gfxlab", path, out);
+    if (system(cmd) != 0)
+        fail("%s failed", cmd);
+    snprintf(path, sizeof path, "%s/%s", out, file);
+    if (access(path, R_OK) != 0)
+        fail("the script did not write %s", file);
+}
+
 typedef struct Png {
     uint8_t *px;
     int w, h;
@@ -237,6 +257,8 @@ static void check_line(const char *dir, const char *report, char *key, char *val
         rs_sha256_hex(a.px, (size_t)a.w * a.h * 4, hex);
         if (strcmp(hex, w[1]) != 0)
             fail("%s pixels hash to %s, expected %s", w[0], hex, w[1]);
+    } else if (strcmp(key, "script") == 0 && words(val, w, 16) == 2) {
+        run_script(dir, w[0], w[1]);
     } else if (strcmp(key, "gfxcc") != 0 && strcmp(key, "stdin") != 0 && strcmp(key, "test") != 0) {
         fail("cannot check '%s: %s'", key, val);
     }
