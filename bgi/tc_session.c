@@ -225,11 +225,29 @@ static void advance(uint64_t ms)
 
 /* {====== Screens ======} */
 
+/* Is the screen one plain opaque layer (what graphics.h makes)? Then its
+ * pixels are the picture and need no compositing. */
+static bool plain_screen(const ImgDoc *d)
+{
+    if (d->nlayers != 1 || d->mode.kind != CS_MODE_RGB)
+        return false;
+    const ImgLayer *l = d->layers[0];
+    if (!l->img || !l->visible || l->mask || l->opacity != 1.0f || l->blend != IMG_BLEND_NORMAL)
+        return false;
+    for (int k = 0; k < IMG_STYLE_COUNT; k++)
+        if (l->styles[k].on)
+            return false;
+    return true;
+}
+
 /* The screen as an image (caller frees), or NULL. */
 static RsImage *snapshot(void)
 {
     ImgDoc *d = tc_screen();
-    return d ? img_doc_composite(tc_ctx(), d) : NULL;
+    if (!d)
+        return NULL;
+    return plain_screen(d) ? rs_image_clone(tc_ctx(), d->layers[0]->img)
+                           : img_doc_composite(tc_ctx(), d);
 }
 
 static int save_png(const char *suffix, const RsImage *im)

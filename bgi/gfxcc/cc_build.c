@@ -131,6 +131,13 @@ static void take_error(const char *line, CcError *e)
         }
     } else if (undef || strstr(line, "ld returned")) {
         fmt(e->message, sizeof e->message, "link error: %s", undef ? undef : line);
+        char file[1024];
+        int l;
+        if (undef && sscanf(line, "%1023[^:]:%d: undefined", file, &l) == 2) {
+            fmt(e->file, sizeof e->file, "%s", file);
+            e->line = l;
+            e->column = 1;
+        }
     }
     char *nl = strchr(e->message, '\n');
     if (nl)
@@ -346,6 +353,19 @@ static void push(char **argv, int *n, const char *s)
     argv[(*n)++] = (char *)s;
 }
 
+/* The compiler's diagnostics, with the program's main called main again. */
+static void print_diagnostics(const char *d)
+{
+    static const char renamed[] = "gfx_tc_user_main";
+    const char *p;
+    while ((p = strstr(d, renamed)) != NULL) {
+        fwrite(d, 1, (size_t)(p - d), stderr);
+        fputs("main", stderr);
+        d = p + sizeof renamed - 1;
+    }
+    fputs(d, stderr);
+}
+
 /* Borland C++ kept a for loop's variable alive after the loop. When g++
  * says a name is not declared, try again with such declarations hoisted
  * before their loops (cc_hoist_for); keep whichever build worked, and the
@@ -450,7 +470,7 @@ int cc_build(const CcOptions *o, const CcPaths *p, const char *dir, const char *
     if (r != 0 && r != 127 && cxx && diag && strstr(diag, "was not declared in this scope"))
         r = retry_old_for_scope(o, dir, argv, src_at, e, &diag, r);
     if (diag)
-        fputs(diag, stderr);
+        print_diagnostics(diag);
     free(diag);
     if (r == 0)
         return CC_OK;

@@ -351,7 +351,8 @@ int main(int argc, char **argv)
     char err[512];
     if (parse_args(argc, argv, &o, err, sizeof err) != 0) {
         cc_warn("%s", err);
-        fputs(usage, stderr);
+        fputs("usage: gfxcc [options] PROGRAM.c [-o EXECUTABLE]; gfxcc --help lists the options\n",
+              stderr);
         if (o.report) {
             CcResult r;
             memset(&r, 0, sizeof r);
