@@ -86,6 +86,9 @@ void tc_console_start(void);
  * NAME.txt, and drawn at the text cursor when a screen is open. conio
  * output uses textcolor/textbackground, stdio LIGHTGRAY on black. */
 void tc_console_write(const char *s, size_t n, bool conio, bool to_stdout);
+/* Read one line (at most n bytes) from the real stdin and echo it; the
+ * number of bytes, 0 at the end of input. */
+size_t tc_console_read_line(char *buf, size_t n);
 /* Text typed at the keyboard and echoed (scanf input, getche). */
 void tc_console_echo(const char *s, size_t n);
 /* Clear the text screen and home the cursor (clrscr). */

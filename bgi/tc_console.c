@@ -314,10 +314,8 @@ static ssize_t out_write(void *cookie, const char *buf, size_t n)
     return (ssize_t)n;
 }
 
-/* One line from the real stdin (so that echo follows the program's reads). */
-static ssize_t in_read(void *cookie, char *buf, size_t n)
+size_t tc_console_read_line(char *buf, size_t n)
 {
-    (void)cookie;
     tc_console_flush();
     size_t got = 0;
     while (got < n) {
@@ -330,7 +328,13 @@ static ssize_t in_read(void *cookie, char *buf, size_t n)
             break;
     }
     tc_console_echo(buf, got);
-    return (ssize_t)got;
+    return got;
+}
+
+static ssize_t in_read(void *cookie, char *buf, size_t n)
+{
+    (void)cookie;
+    return (ssize_t)tc_console_read_line(buf, n);
 }
 
 void tc_console_start(void)

@@ -165,17 +165,5 @@ void gfx_tc_console_out(const char *s, size_t n)
 size_t gfx_tc_console_in(char *s, size_t n)
 {
     tc_session_start(NULL);
-    tc_console_flush();
-    size_t got = 0;
-    while (got < n) {
-        ssize_t r = read(0, s + got, 1);
-        if (r < 0 && errno == EINTR)
-            continue;
-        if (r <= 0)
-            break;
-        if (s[got++] == '\n')
-            break;
-    }
-    tc_console_echo(s, got);
-    return got;
+    return tc_console_read_line(s, n);
 }

@@ -88,6 +88,7 @@ static const char *preprocessor(const char *p, const char *end, CcScan *sc)
         while (close && r < end && *r != close && *r != '\n')
             r++;
         if (close && r < end && *r == close && r > q + 1)
+            if (sc)
             add_string(&sc->includes, &sc->nincludes, q + 1, (size_t)(r - q - 1));
     }
     /* the rest of the logical line (backslash-newline continues it) */
@@ -100,6 +101,33 @@ static const char *preprocessor(const char *p, const char *end, CcScan *sc)
         p += *p == '\\' && p + 1 < end ? 2 : 1;
     }
     return p;
+}
+
+/* The start of the next token from p: comments, literals, white space and
+ * preprocessor lines are skipped (an #include's name is noted in sc, if
+ * given). */
+static const char *next_token(const char *p, const char *end, bool *line_start, CcScan *sc)
+{
+    while (p < end) {
+        const char *s = skip_literal(p, end);
+        if (s != p) {
+            p = s;
+            continue;
+        }
+        if (*p == '\n')
+            *line_start = true;
+        if (isspace((unsigned char)*p)) {
+            p++;
+            continue;
+        }
+        if (*p == '#' && *line_start) {
+            p = preprocessor(p, end, sc);
+            continue;
+        }
+        *line_start = false;
+        return p;
+    }
+    return end;
 }
 
 typedef struct Tok {
@@ -135,23 +163,7 @@ static void scan(const char *p, const char *end, CcScan *sc)
     int brace = 0, paren = 0, far_uses = 0;
     bool far_ident = false, line_start = true;
     Tok prev2 = {"", 0, false}, prev = {"", 0, false};
-    while (p < end) {
-        const char *s = skip_literal(p, end);
-        if (s != p) {
-            p = s;
-            continue;
-        }
-        if (*p == '\n')
-            line_start = true;
-        if (isspace((unsigned char)*p)) {
-            p++;
-            continue;
-        }
-        if (*p == '#' && line_start) {
-            p = preprocessor(p, end, sc);
-            continue;
-        }
-        line_start = false;
+    while ((p = next_token(p, end, &line_start, sc)) < end) {
         Tok t = {p, 1, false};
         if (isalpha((unsigned char)*p) || *p == '_') {
             while (p + t.n < end && (isalnum((unsigned char)p[t.n]) || p[t.n] == '_'))
@@ -336,24 +348,7 @@ char *cc_hoist_for(const char *path)
     snprintf(head, sizeof head, "#line 1 \"%s\"\n", path);
     append(&out, &n, &cap, head, strlen(head));
     bool line_start = true;
-    while (p < end) {
-        const char *s = skip_literal(p, end);
-        if (s != p) {
-            p = s;
-            continue;
-        }
-        if (*p == '\n')
-            line_start = true;
-        if (isspace((unsigned char)*p)) {
-            p++;
-            continue;
-        }
-        if (*p == '#' && line_start) {
-            while (p < end && *p != '\n')
-                p += *p == '\\' && p + 1 < end ? 2 : 1;
-            continue;
-        }
-        line_start = false;
+    while ((p = next_token(p, end, &line_start, NULL)) < end) {
         size_t k = ident_len(p, end);
         const char *init, *init_end;
         if (k == 3 && memcmp(p, "for", 3) == 0 && (p == src || !isalnum((unsigned char)p[-1])) &&
