@@ -151,7 +151,8 @@ static void arg(char **argv, int *n, const char *s)
 }
 
 /* bwrap's arguments: the system read-only, the program's folder read-only,
- * the output folder writable, nothing else; no network. */
+ * the output folder writable, nothing else (no /tmp, no home); no network,
+ * no other processes, no capabilities. */
 static int bwrap_args(char **argv, const char *bw, const char *exe_dir, const char *out_dir)
 {
     static const char *const sys[] = {"/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"};
@@ -162,7 +163,7 @@ static int bwrap_args(char **argv, const char *bw, const char *exe_dir, const ch
                           "ALL", "--ro-bind", "/usr", "/usr", "--ro-bind-try",
                           "/etc/ld.so.cache", "/etc/ld.so.cache", "--ro-bind-try",
                           "/etc/localtime", "/etc/localtime", "--proc", "/proc", "--dev",
-                          "/dev", "--tmpfs", "/tmp"};
+                          "/dev"};
     for (size_t i = 0; i < sizeof head / sizeof head[0]; i++)
         arg(argv, &n, head[i]);
     for (size_t i = 0; i < sizeof sys / sizeof sys[0]; i++) {
@@ -186,6 +187,8 @@ static int bwrap_args(char **argv, const char *bw, const char *exe_dir, const ch
     arg(argv, &n, "--bind");
     arg(argv, &n, out_dir);
     arg(argv, &n, out_dir);
+    arg(argv, &n, "--remount-ro"); /* everything else is read-only, even the new root */
+    arg(argv, &n, "/");
     arg(argv, &n, "--chdir");
     arg(argv, &n, out_dir);
     arg(argv, &n, "--");

@@ -193,12 +193,20 @@ static int parse_args(int argc, char **argv, CcOptions *o, char *err, size_t cap
     return 0;
 }
 
-/* Defaults of --sandbox, for the limits not given. */
-static void sandbox_defaults(CcOptions *o)
+/* The limits in force where none was given (the report lists them). */
+static void limit_defaults(CcOptions *o)
 {
+    CcLimits *l = &o->lim;
+    if (l->frames <= 0)
+        l->frames = 1000;
+    if (l->virtual_seconds <= 0)
+        l->virtual_seconds = 600;
+    if (l->stdout_bytes <= 0)
+        l->stdout_bytes = 1 << 20;
+    if (l->output_files <= 0 && !o->sandbox)
+        l->output_files = 1000;
     if (!o->sandbox)
         return;
-    CcLimits *l = &o->lim;
     if (l->cpu_seconds <= 0)
         l->cpu_seconds = 10;
     if (l->wall_seconds <= 0)
@@ -366,7 +374,7 @@ int main(int argc, char **argv)
         }
         return CC_USAGE;
     }
-    sandbox_defaults(&o);
+    limit_defaults(&o);
     CcPaths p;
     cc_find_paths(&p);
     return o.run ? compile_and_run(&o, &p) : compile_only(&o, &p);
