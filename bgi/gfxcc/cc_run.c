@@ -127,6 +127,11 @@ static void child_env(const CcOptions *o, const char *out_dir, const char *keys)
         env_num("GFX_TC_MAX_FILES", (double)o->lim.output_files);
     if (o->lim.cpu_seconds > 0)
         env_num("GFX_TC_MAX_CPU", o->lim.cpu_seconds);
+    /* a sanitized library (a test build) links the student's program with
+     * the sanitizer runtimes; what the program itself leaks is its own
+     * business */
+    if (GFXCC_SANITIZED)
+        setenv("ASAN_OPTIONS", "detect_leaks=0", 1);
 }
 
 /* Where bubblewrap is, if it is there and works here. */
