@@ -157,19 +157,22 @@ static void shift_rows(ImgDoc *d, int from, int down)
     fill_cells(d, l, open, r, open, 0);
 }
 
-static void newline(ImgDoc *d)
+/* Next line; 1 if the window scrolled (the screen changed). */
+static int newline(ImgDoc *d)
 {
     int l, t, r, b;
     con.col = 0;
     if (!d) {
         con.row++;
-        return;
+        return 0;
     }
     window_cells(d, &l, &t, &r, &b);
-    if (t + con.row < b)
+    if (t + con.row < b) {
         con.row++;
-    else
-        shift_rows(d, 0, 0);
+        return 0;
+    }
+    shift_rows(d, 0, 0);
+    return 1;
 }
 
 static void put_cell(ImgDoc *d, unsigned char ch, int fg, int bg)
@@ -188,13 +191,15 @@ static void put_cell(ImgDoc *d, unsigned char ch, int fg, int bg)
     con.col++;
 }
 
+/* Cursor movements alone leave the screen as it was (not a new screen). */
 static void draw_bytes(const char *s, size_t n, int fg, int bg)
 {
     ImgDoc *d = tc_screen();
+    int drew = 0;
     for (size_t i = 0; i < n; i++) {
         unsigned char ch = (unsigned char)s[i];
         if (ch == '\n')
-            newline(d);
+            drew |= newline(d);
         else if (ch == '\r')
             con.col = 0;
         else if (ch == '\b')
@@ -202,18 +207,18 @@ static void draw_bytes(const char *s, size_t n, int fg, int bg)
         else if (ch == '\t') {
             do
                 if (d)
-                    put_cell(d, ' ', fg, bg);
+                    put_cell(d, ' ', fg, bg), drew = 1;
                 else
                     con.col++;
             while (con.col % 8);
         } else if (ch == '\a')
             continue;
         else if (d)
-            put_cell(d, ch, fg, bg);
+            put_cell(d, ch, fg, bg), drew = 1;
         else
             con.col++;
     }
-    if (d && n)
+    if (d && drew)
         tc_touch();
 }
 

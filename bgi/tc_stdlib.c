@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <unistd.h>
 
 /* Prototypes as the prelude gives them to programs. */
@@ -24,6 +25,7 @@ int stricmp(const char *a, const char *b);
 int strcmpi(const char *a, const char *b);
 int strnicmp(const char *a, const char *b, size_t n);
 char *gfx_tc_gets(char *s);
+int gfx_tc_system(const char *command);
 void gfx_tc_console_out(const char *s, size_t n);
 size_t gfx_tc_console_in(char *s, size_t n);
 
@@ -133,6 +135,24 @@ char *gfx_tc_gets(char *s)
         *p++ = (char)c;
     *p = 0;
     return c == EOF && p == s ? NULL : s;
+}
+
+int gfx_tc_system(const char *command)
+{
+    if (command && strcasecmp(command, "cls") == 0) {
+        clrscr();
+        return 0;
+    }
+    if (command && strcasecmp(command, "pause") == 0) {
+        static const char msg[] = "Press any key to continue . . . ";
+        tc_session_start(NULL);
+        tc_console_write(msg, sizeof msg - 1, false, true);
+        getch();
+        tc_console_write("\n", 1, false, true);
+        return 0;
+    }
+    tc_console_flush();
+    return system(command);
 }
 
 /* cgets: str[0] holds the room, str[1] gets the length, the text starts at

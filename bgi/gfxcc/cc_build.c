@@ -47,7 +47,7 @@ static const char *const libc_clashes[] = {
 static const char *const tc_extras[] = {
     "random", "randomize", "max", "min", "itoa", "ltoa", "ultoa", "strupr", "strlwr", "strrev",
     "stricmp", "strcmpi", "strnicmp", "gets", "getch", "getche", "kbhit", "clrscr", "gotoxy",
-    "delay", "textcolor", "textbackground", "cprintf", "cputs", "putch", NULL};
+    "delay", "textcolor", "textbackground", "cprintf", "cputs", "putch", "system", NULL};
 
 /* snprintf that says whether everything fitted (paths that do not fit are
  * not used). */

@@ -12,7 +12,8 @@
  *     time, limits), and in C++ iostream with cout and cin on the console;
  *   - Turbo C's stdlib.h and string.h extras: random(n), randomize() (a
  *     fixed seed, so runs repeat), itoa, ltoa, ultoa, strupr, strlwr,
- *     strrev, stricmp, strcmpi, strnicmp, max and min (C), and gets;
+ *     strrev, stricmp, strcmpi, strnicmp, max and min (C), gets, and
+ *     system("cls") / system("pause");
  *   - conio.h's and dos.h's calls declared even where the program forgot
  *     the include (Turbo C let C programs call undeclared functions);
  *   - main renamed, so that void main() works and the library's main can
@@ -30,6 +31,14 @@
 #include <ctime>
 #include <iostream>
 #include <streambuf>
+/* and libstdc++'s <stdlib.h> & co. (their using-declarations must see the
+ * real names before the renames below) */
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
 #define GFX_TC_C extern "C"
 #else
 #include <ctype.h>
@@ -100,6 +109,12 @@ GFX_TC_C int strnicmp(const char *a, const char *b, size_t n);
 #ifndef GFX_TC_USER_gets
 #define gets gfx_tc_gets
 GFX_TC_C char *gfx_tc_gets(char *s);
+#endif
+/* system("cls") clears the screen and system("pause") waits for a key, as
+ * on DOS; other commands run as usual. */
+#ifndef GFX_TC_USER_system
+#define system gfx_tc_system
+GFX_TC_C int gfx_tc_system(const char *command);
 #endif
 
 /* {====== conio.h and dos.h, declared for programs that forgot them ======} */
