@@ -411,25 +411,22 @@ static int retry_old_for_scope(const CcOptions *o, const char *dir, char **argv,
     return r;
 }
 
-int cc_build(const CcOptions *o, const CcPaths *p, const char *dir, const char *exe, CcError *e)
+/* After a failed step: the message when the compiler gave none. */
+static int failed(char *const argv[], int r, CcError *e)
 {
-    memset(e, 0, sizeof *e);
+    if (!e->message[0])
+        fmt(e->message, sizeof e->message, r == 127 ? "cannot run the compiler %s"
+                                                        : "%s failed", argv[0]);
+    return CC_COMPILE;
+}
+
+/* Compile the source alone (never instrumented, even when the library
+ * is built with sanitizers) into obj. */
+static int compile_step(const CcOptions *o, const CcPaths *p, const char *inc,
+                        const char *header, const char *obj, CcError *e)
+{
     bool cxx = cc_is_cxx(o);
-    CcScan sc;
-    if (cc_scan_file(o->source, &sc, e->message, sizeof e->message) != 0)
-        return CC_IO;
-    char inc[4200], header[4200];
-    fmt(inc, sizeof inc, "%s/inc", dir);
-    fmt(header, sizeof header, "%s/gfx_tc_build.h", dir);
-    mkdir(inc, 0700);
-    map_includes(o->source, &sc, inc, p, cxx, 0);
-    int hr = write_header(header, &sc);
-    cc_scan_free(&sc);
-    if (hr != 0) {
-        fmt(e->message, sizeof e->message, "cannot write '%s': %s", header, strerror(errno));
-        return CC_IO;
-    }
-    char *argv[160], links[4096], san[256];
+    char *argv[160];
     int n = 0;
     push(argv, &n, cxx ? "g++" : "gcc");
     push(argv, &n, "-x");
@@ -449,10 +446,37 @@ int cc_build(const CcOptions *o, const CcPaths *p, const char *dir, const char *
     push(argv, &n, header);
     for (int i = 0; i < o->ncc_args && n < 120; i++)
         push(argv, &n, o->cc_args[i]);
+    push(argv, &n, "-c");
     int src_at = n;
     push(argv, &n, o->source);
-    push(argv, &n, "-x");
-    push(argv, &n, "none");
+    push(argv, &n, "-o");
+    push(argv, &n, obj);
+    argv[n] = NULL;
+    char *diag;
+    int r = run_compiler(argv, e, o->verbose, &diag);
+    if (r != 0 && r != 127 && cxx && diag && strstr(diag, "was not declared in this scope")) {
+        char dir[4200];
+        fmt(dir, sizeof dir, "%s", obj);
+        *strrchr(dir, '/') = 0;
+        r = retry_old_for_scope(o, dir, argv, src_at, e, &diag, r);
+    }
+    if (diag)
+        print_diagnostics(diag);
+    free(diag);
+    return r == 0 ? CC_OK : failed(argv, r, e);
+}
+
+/* Link obj with gfxbgi, the runtime and their libraries (and the
+ * sanitizer runtimes the library was built with). */
+static int link_step(const CcOptions *o, const CcPaths *p, const char *obj, const char *exe,
+                     CcError *e)
+{
+    char *argv[160], links[4096], san[256];
+    int n = 0;
+    push(argv, &n, cc_is_cxx(o) ? "g++" : "gcc");
+    push(argv, &n, obj);
+    for (int i = 0; i < o->ncc_args && n < 100; i++)
+        push(argv, &n, o->cc_args[i]);
     push(argv, &n, p->lib_bgi);
     push(argv, &n, p->lib_runtime);
     fmt(links, sizeof links, "%s", GFXCC_LINK_LIBS);
@@ -467,15 +491,32 @@ int cc_build(const CcOptions *o, const CcPaths *p, const char *dir, const char *
     argv[n] = NULL;
     char *diag;
     int r = run_compiler(argv, e, o->verbose, &diag);
-    if (r != 0 && r != 127 && cxx && diag && strstr(diag, "was not declared in this scope"))
-        r = retry_old_for_scope(o, dir, argv, src_at, e, &diag, r);
     if (diag)
         print_diagnostics(diag);
     free(diag);
-    if (r == 0)
-        return CC_OK;
-    if (!e->message[0])
-        fmt(e->message, sizeof e->message, r == 127 ? "cannot run the compiler %s"
-                                                        : "%s failed", argv[0]);
-    return CC_COMPILE;
+    return r == 0 ? CC_OK : failed(argv, r, e);
+}
+
+int cc_build(const CcOptions *o, const CcPaths *p, const char *dir, const char *exe, CcError *e)
+{
+    memset(e, 0, sizeof *e);
+    bool cxx = cc_is_cxx(o);
+    CcScan sc;
+    if (cc_scan_file(o->source, &sc, e->message, sizeof e->message) != 0)
+        return CC_IO;
+    char inc[4200], header[4200];
+    fmt(inc, sizeof inc, "%s/inc", dir);
+    fmt(header, sizeof header, "%s/gfx_tc_build.h", dir);
+    mkdir(inc, 0700);
+    map_includes(o->source, &sc, inc, p, cxx, 0);
+    int hr = write_header(header, &sc);
+    cc_scan_free(&sc);
+    if (hr != 0) {
+        fmt(e->message, sizeof e->message, "cannot write '%s': %s", header, strerror(errno));
+        return CC_IO;
+    }
+    char obj[4200];
+    fmt(obj, sizeof obj, "%s/program.o", dir);
+    int r = compile_step(o, p, inc, header, obj, e);
+    return r == CC_OK ? link_step(o, p, obj, exe, e) : r;
 }
