@@ -3,7 +3,10 @@
  *
  * stdout is replaced by a stream whose bytes go to the real standard
  * output, to NAME.txt, and, while a screen is open, onto the screen with
- * the 8x8 font at the text cursor (80 x 60 cells on 640x480): stdio text
+ * the BIOS font at the text cursor, in the cells the BIOS uses for the
+ * screen's height (cell_h: 8x16 on VGA's 480 lines, so 80 x 30 cells as in
+ * mode 12h; 8x14 on EGA's 350; 8x8 below), the 8x8 glyphs stretched to the
+ * cell's height: stdio text
  * LIGHTGRAY on black as the BIOS writes it, conio text (cprintf, cputs,
  * putch) in textcolor on textbackground. '\n' starts the next line, '\r'
  * goes to the line's start, '\b' back one cell, '\t' to the next multiple
@@ -113,10 +116,17 @@ void tc_console_save(void)
 
 /* {====== The text screen ======} */
 
+/* Height of a text cell on a screen of d's height, as the BIOS font of the
+ * matching video mode: 16 lines on VGA (480), 14 on EGA (350), else 8. */
+static int cell_h(const ImgDoc *d)
+{
+    return d->h >= 480 ? 16 : d->h >= 350 ? 14 : 8;
+}
+
 /* The window in cells: columns l..r, rows t..b, 0-based inclusive. */
 static void window_cells(const ImgDoc *d, int *l, int *t, int *r, int *b)
 {
-    int cols = d->w / 8, rows = d->h / 8;
+    int cols = d->w / 8, rows = d->h / cell_h(d);
     *l = con.wl ? con.wl - 1 : 0;
     *t = con.wt ? con.wt - 1 : 0;
     *r = con.wr ? con.wr - 1 : cols - 1;
@@ -133,7 +143,8 @@ static void fill_cells(ImgDoc *d, int c0, int r0, int c1, int r1, int bg)
     RsCanvas c;
     img_doc_canvas(d, &c);
     RsPaint p = rs_paint_index(&d->pal, bg & 15, RS_OP_COPY);
-    for (int y = r0 * 8; y < (r1 + 1) * 8; y++)
+    int ch = cell_h(d);
+    for (int y = r0 * ch; y < (r1 + 1) * ch; y++)
         rs_span(&c, c0 * 8, (c1 + 1) * 8 - 1, y, &p);
 }
 
@@ -144,11 +155,12 @@ static void shift_rows(ImgDoc *d, int from, int down)
     int l, t, r, b;
     window_cells(d, &l, &t, &r, &b);
     ImgLayer *ly = d->layers[d->current];
-    int x0 = l * 8, nx = (r - l + 1) * 8, top = (t + from) * 8, bot = (b + 1) * 8;
+    int ch = cell_h(d);
+    int x0 = l * 8, nx = (r - l + 1) * 8, top = (t + from) * ch, bot = (b + 1) * ch;
     if (x0 + nx > d->w)
         nx = d->w - x0;
-    for (int k = 0; k < bot - top - 8; k++) {
-        int dst = down ? bot - 1 - k : top + k, src = down ? dst - 8 : dst + 8;
+    for (int k = 0; k < bot - top - ch; k++) {
+        int dst = down ? bot - 1 - k : top + k, src = down ? dst - ch : dst + ch;
         memmove(rs_px(ly->img, x0, dst), rs_px(ly->img, x0, src), (size_t)nx * 4);
         memmove(ly->index + (size_t)dst * d->w + x0, ly->index + (size_t)src * d->w + x0,
                 (size_t)nx);
@@ -187,7 +199,8 @@ static void put_cell(ImgDoc *d, unsigned char ch, int fg, int bg)
     img_doc_canvas(d, &c);
     RsPaint p = rs_paint_index(&d->pal, fg & 15, RS_OP_COPY);
     char one[2] = {(char)ch, 0};
-    font8x8_draw(&c, &p, (long long)cx * 8, (long long)cy * 8, one, 8, 8, false);
+    int h = cell_h(d);
+    font8x8_draw(&c, &p, (long long)cx * 8, (long long)cy * h, one, 8, h, false);
     con.col++;
 }
 

@@ -4,7 +4,7 @@
    txt: Rotation by 90 about (320,240):\n -0.00  -1.00 560.00\n  1.00  -0.00 -80.00\n  0.00   0.00   1.00\n
    pixel: composite.png 320 140 ffffff
    pixel: composite.png 420 240 55ffff
-   sha256: composite.png 054136140a1215ca1578086da08340d194d2610fe0cd5511f6a5d8e3cf35c567
+   sha256: composite.png f45780814897b8288d587fe37915b295f15ac58aa9f0ac4379ba452f1ac85fed
 */
 #include <stdio.h>
 #include <math.h>

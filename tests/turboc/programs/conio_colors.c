@@ -5,8 +5,8 @@
    txt: before clrscrRED on BLUE at 12,5\n
    pixel: conio_colors-1.png 300 300 ffffff
    pixel: conio_colors.png 300 300 000000
-   pixel: conio_colors.png 88 39 0000aa
-   count: conio_colors.png aa0000 366
+   pixel: conio_colors.png 88 79 0000aa
+   count: conio_colors.png aa0000 732
 */
 #include <stdio.h>
 #include <conio.h>

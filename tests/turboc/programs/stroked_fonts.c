@@ -2,7 +2,7 @@
    is Borland's (31, SMALL_FONT 9, the 8x8 font 32)
    files: stroked_fonts.png stroked_fonts.txt
    txt: 0:32 1:31 2:9 3:31 4:31 5:31 6:31 7:31 8:31 9:31 10:31 \n
-   sha256: stroked_fonts.png c116c18f17ea083f1a49a288bc80579be49600c5b09df9f556e246056248a285
+   sha256: stroked_fonts.png d162e7ea84058fd1b3f04d9dbef44b7352853b7906529d754df9c57737d1a0e6
 */
 #include <stdio.h>
 #include <graphics.h>
