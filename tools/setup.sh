@@ -38,7 +38,9 @@ need_pkgs \
     libgif-dev /usr/include/gif_lib.h  libjpeg-dev /usr/include/jpeglib.h \
     libfreetype-dev /usr/include/freetype2/ft2build.h \
     libedit-dev /usr/include/editline/readline.h \
-    fonts-dejavu-core /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
+    fonts-dejavu-core /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf \
+    hershey-fonts-data /usr/share/hershey-fonts/rowmant.jhf \
+    g++ g++  bubblewrap bwrap
 # the libFuzzer targets (tools/fuzz.sh) need clang and its sanitizer runtimes;
 # the memcheck run (tools/valgrind.sh) needs valgrind
 if [ "${GFX_FUZZ:-0}" = 1 ]; then
