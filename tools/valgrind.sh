@@ -29,8 +29,10 @@ if [ "${1:-}" = --one ]; then
     exit 0
 fi
 
-CFLAGS="-O1 -g" GFX_VALGRIND=1 GFX_BUILD=$VG GFX_BUILD_TYPE=None GFX_TARGETS=gfxlab \
-    . "$ROOT/tools/setup.sh"
+# CMake takes CFLAGS only when it first configures a folder
+export CFLAGS="-O1 -g"
+grep -qx 'CMAKE_C_FLAGS:STRING=-O1 -g' "$VG/CMakeCache.txt" 2>/dev/null || rm -f "$VG/CMakeCache.txt"
+GFX_VALGRIND=1 GFX_BUILD=$VG GFX_BUILD_TYPE=None GFX_TARGETS=gfxlab . "$ROOT/tools/setup.sh"
 cd "$ROOT"
 [ $# -gt 0 ] || set -- examples/*.gfx
 rm -rf "$VG/memcheck"
