@@ -91,6 +91,8 @@ typedef struct GState {
     bool solid_fill_set;   /* fill() was called: solids use solid_fill, not their defaults */
     SolidStyle solid_style;/* filled, wireframe, or filled with edges */
     Color solid_edge;      /* edge colour for SOLID_EDGES and wireframes */
+    const Ast *xf2_at;     /* the 2D transform in effect (solids refuse it), or NULL */
+    const Ast *xf3_at;     /* the 3D transform in effect (2D drawing refuses it), or NULL */
 } GState;
 
 typedef struct Interp Interp;
@@ -170,6 +172,9 @@ struct Interp {
     struct BiImg *img;     /* bi_img.c: selection, fade snapshot, ... */
     struct BiAnim *anim;   /* bi_anim.c: timelines, clips, pending GIF */
     struct BiIO *io;       /* bi_io.c: web page and optimization state */
+    /* habits from C and Processing */
+    int kbhits;            /* kbhit() calls so far (bi_draw.c), counted up to 101 */
+    struct EvXfScope *xf_scope; /* eval.c: the block that ends the transform statements run in it */
 };
 
 /* {====== Life cycle ======} */

@@ -170,10 +170,18 @@ void val_list_push(Interp *I, ObjList *l, Value v);
 /* The name used in messages: "number", "string", "list", "point", "image"... */
 const char *val_type_name(Value v);
 
-/* Truthiness: nil and false are false; everything else (0 too) is true. */
+/* Truthiness, as in C: nil, false, the number 0 (and -0) and a palette
+ * colour of index 0 (BLACK, which is 0 in C: if (getpixel(x, y)) ...) are
+ * false; everything else is true (nan, "", [] and direct colours too). */
 static inline bool val_truthy(Value v)
 {
-    return !(v.type == VAL_NIL || v.type == VAL_UNDEF || (v.type == VAL_BOOL && !v.as.b));
+    switch (v.type) {
+    case VAL_NUM: return v.as.num != 0;
+    case VAL_BOOL: return v.as.b;
+    case VAL_COLOR: return v.as.color.index != 0;
+    case VAL_OBJ: return true;
+    default: return false; /* nil, undefined */
+    }
 }
 
 /* Deep equality (numbers by value, lists/tuples element-wise, colours by

@@ -131,11 +131,23 @@ static Value bi_nothing(Interp *I, BiArgs *a)
     return val_nil();
 }
 
-static Value bi_zero(Interp *I, BiArgs *a)
+/* getch() and kbhit() do not wait (nothing can be typed into a script):
+ * getch() is Esc at once, and kbhit() is 0 for its first 100 calls, then 1,
+ * so the C loops `while (!kbhit()) { ... }` and `if (getch() == 27) break`
+ * end (the same as the C API in bgi/). */
+static Value bi_getch(Interp *I, BiArgs *a)
 {
     (void)I;
     (void)a;
-    return val_num(0);
+    return val_num(27);
+}
+
+static Value bi_kbhit(Interp *I, BiArgs *a)
+{
+    (void)a;
+    if (I->kbhits <= 100)
+        I->kbhits++;
+    return val_num(I->kbhits > 100);
 }
 
 static Value bi_graphresult(Interp *I, BiArgs *a)
@@ -896,8 +908,8 @@ const Builtin bi_draw_table[] = {
     {"graphdefaults", bi_graphdefaults, "", "Reset colour, fill, line, text, viewport and palette to BGI defaults."},
     {"getmaxcolor", bi_getmaxcolor, "", "The largest colour number (15)."},
     {"delay", bi_nothing, "ms:num?", "Accepted for compatibility; does nothing (frames control timing)."},
-    {"getch", bi_zero, "", "Accepted for compatibility; returns 0 at once."},
-    {"kbhit", bi_zero, "", "Accepted for compatibility; returns 0."},
+    {"getch", bi_getch, "", "Returns 27 (Esc) at once: nothing can be typed into a script."},
+    {"kbhit", bi_kbhit, "", "0 for its first 100 calls, then 1, so `while (!kbhit()) { ... }` ends."},
     {"cleardevice", bi_cleardevice, "", "Clear the whole screen to the background colour; CP to (0, 0)."},
     {"clearviewport", bi_clearviewport, "", "Clear the viewport to the background colour; CP to (0, 0)."},
     {"setviewport", bi_setviewport, "left:int, top:int, right:int, bottom:int, clip:int=1",
