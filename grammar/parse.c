@@ -55,6 +55,28 @@ static void append(char *buf, size_t cap, const char *s)
         snprintf(buf + n, cap - n, "%s", s);
 }
 
+static bool expects(const char *const *names, int n, const char *name)
+{
+    for (int i = 0; i < n; i++)
+        if (strcmp(names[i], name) == 0)
+            return true;
+    return false;
+}
+
+/* A hint for C written where gfxlab differs: arrays (int a[] = {1, 2})
+ * are lists, and functions are declared with fn. */
+static const char *c_habit_hint(const char *got, const char *const *names, int n)
+{
+    bool after_decl = expects(names, n, "'='"); /* let a, int a, a parameter */
+    if (strcmp(got, "'['") == 0 && after_decl)
+        return " (arrays are lists here: write int a = [1, 2, 3]; a list grows with push(a, x))";
+    if (strcmp(got, "'('") == 0 && after_decl)
+        return " (functions are declared with fn: fn main() { ... })";
+    if (strcmp(got, "'{'") == 0 && n > 0 && strcmp(names[0], "an expression") == 0)
+        return " (a list is written [1, 2, 3], a point (x, y))";
+    return "";
+}
+
 void parse_syntax_error(ParseCtx *ctx, const YYLTYPE *loc, const char *got, bool at_eof,
                         const char *const *names, int n)
 {
@@ -74,6 +96,7 @@ void parse_syntax_error(ParseCtx *ctx, const YYLTYPE *loc, const char *got, bool
     bool in_condition = false;
     for (int i = 0; i < n; i++)
         in_condition |= strcmp(names[i], "'{'") == 0 || strcmp(names[i], "')'") == 0;
+    append(msg, sizeof msg, c_habit_hint(got, names, n));
     if (strcmp(got, "'='") == 0 && in_condition)
         append(msg, sizeof msg, " (to compare, use '==')");
     static const char *const cmp[] = {"'<'", "'>'", "'<='", "'>='", "'=='", "'!='", NULL};

@@ -21,6 +21,7 @@ typedef struct BiDomain {
 
 static const BiDomain domains[] = {
     {"Core: values, math, strings, lists", bi_core_table, bi_core_consts},
+    {"Colours beyond the BGI palette", bi_color_table, bi_color_consts},
     {"Canvas and output", bi_canvas_table, bi_canvas_consts},
     {"Transforms (2D and 3D)", bi_xform_table, bi_no_consts},
     {"BGI drawing (graphics.h) and raster algorithms", bi_draw_table, bi_no_consts},
@@ -466,8 +467,8 @@ static bool fits(Value *v, uint32_t t)
         if (t & (T_NUM | T_INT))
             return true;
         if ((t & T_COLOR) && v->as.num >= 0 && v->as.num == floor(v->as.num) &&
-            v->as.num < 1e9) {
-            int idx = (int)v->as.num & 15; /* 4 bit planes: BGI colours wrap */
+            v->as.num < 16) {
+            int idx = (int)v->as.num; /* a BGI palette entry */
             uint8_t rgb[3];
             rs_default_rgb(idx, rgb);
             Color c = {rgb[0], rgb[1], rgb[2], 255, (uint8_t)idx};
@@ -519,10 +520,19 @@ static void check_type(Interp *I, BiArgs *a, int i, const BiParam *p)
     char want[160];
     type_list(want, sizeof want, p->types);
     if ((p->types & T_COLOR) && v->type == VAL_NUM) {
-        char num[32];
-        val_format_num(num, sizeof num, v->as.num);
-        bi_arg_error(I, a, i, "%s expected (a BGI colour number is a whole number >= 0), got %s",
-                     want, num);
+        char hint[300];
+        bi_color_number_hint(hint, sizeof hint, v->as.num);
+        bi_arg_error(I, a, i, "%s", hint);
+    }
+    if ((p->types & T_COLOR) && val_is(*v, OBJ_STR)) {
+        Color c;
+        if (bi_color_name(I, AS_STR(*v)->chars, &c)) {
+            *v = val_color(c);
+            return;
+        }
+        bi_arg_error(I, a, i, "unknown colour name \"%.40s\" (the BGI names such as \"red\", the "
+                              "CSS names such as \"orange\", or \"#rrggbb\")",
+                     AS_STR(*v)->chars);
     }
     bi_arg_error(I, a, i, "%s expected, got %s", want, val_type_name(*v));
 }

@@ -126,6 +126,27 @@ extern const Builtin bi_io_table[];
 extern const BiConst bi_io_consts[];
 extern const Builtin bi_anim_table[];
 extern const BiConst bi_anim_consts[];
+extern const Builtin bi_color_table[];
+extern const BiConst bi_color_consts[];
+
+/* What an undefined name from p5.js, Processing or C is called in gfxlab
+ * ("p5's rect(x, y, w, h) is rectangle(...) here"), or NULL (bi_habits.c). */
+const char *bi_habit_hint(const char *name);
+
+/* {====== Colours (bi_color.c) ======} */
+
+/* The colour called name: a BGI or CSS name in any case ("orange",
+ * "LightGray"), or "#rrggbb" and the other hex forms. False if none. */
+bool bi_color_name(Interp *I, const char *name, Color *out);
+
+/* The message for a number x used as a colour outside the palette's 0..15,
+ * saying how to write gray(x) or rgb(x, x, x). */
+void bi_color_number_hint(char *buf, size_t cap, double x);
+
+/* The colour of a state call's arguments i..i+3 (signature "c:color|num,
+ * g:num?, b:num?, a:num?"): a colour, a palette number 0..15, or red,
+ * green, blue (and alpha) 0..255 as p5.js writes them. Raises otherwise. */
+Color bi_color_arg(Interp *I, BiArgs *a, int i);
 
 /* {====== Helpers for builtin bodies ======} */
 

@@ -146,6 +146,9 @@ static void consider_cb(void *ud, const char *name)
 /* Raise "undefined variable 'x'", with a close name as a hint. */
 _Noreturn static void undefined(Rv *r, const Ast *n, const char *what)
 {
+    const char *habit = bi_habit_hint(n->str);
+    if (habit)
+        interp_raise(r->I, 65, n, "undefined %s '%s' (%s)", what, n->str, habit);
     Suggest s = {n->str, NULL, 3};
     for (FnScope *fs = r->fs; fs; fs = fs->outer)
         for (int i = 0; i < fs->nbinds; i++)

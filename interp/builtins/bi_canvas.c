@@ -148,13 +148,26 @@ static Value bi_canvas(Interp *I, BiArgs *a)
     return val_nil();
 }
 
-static Value bi_background(Interp *I, BiArgs *a)
+/* Fill the current layer with c, replacing what is there (also alpha). */
+static void fill_layer(Interp *I, Color c)
 {
     ImgDoc *d = interp_doc(I);
-    RsPaint p = bgi_paint(d, bi_to_bgi(bi_color(a, 0)), RS_OP_COPY);
+    RsPaint p = bgi_paint(d, bi_to_bgi(c), RS_OP_COPY);
     if (p.op == RS_OP_OVER)
         p.op = RS_OP_COPY; /* a translucent background replaces, not blends */
     img_layer_fill(d, d->layers[d->current], &p);
+}
+
+static Value bi_background(Interp *I, BiArgs *a)
+{
+    fill_layer(I, bi_color_arg(I, a, 0));
+    return val_nil();
+}
+
+static Value bi_clear(Interp *I, BiArgs *a)
+{
+    (void)a;
+    fill_layer(I, (Color){0, 0, 0, 0, COLOR_RGB});
     return val_nil();
 }
 
@@ -239,7 +252,10 @@ static Value bi_save(Interp *I, BiArgs *a)
 const Builtin bi_canvas_table[] = {
     {"canvas", bi_canvas, "w:int=640, h:int=480",
      "Start a new black canvas of w x h pixels (the default canvas is 640x480)."},
-    {"background", bi_background, "color:color", "Fill the current layer with a colour."},
+    {"background", bi_background, "c:color|num, g:num?, b:num?, a:num?",
+     "Fill the current layer with a colour: background(BLUE), background(0, 0, 80) (red, green, "
+     "blue 0..255, as in p5.js), background(TRANSPARENT) (the same as clear())."},
+    {"clear", bi_clear, "", "Clear the current layer to transparent (p5.js's clear())."},
     {"canvas_hash", bi_canvas_hash, "",
      "A 64-bit FNV-1a hash of the canvas pixels as 16 hex digits (golden values in tests)."},
     {"getmaxx", bi_getmaxx, "", "The largest x coordinate (width - 1)."},

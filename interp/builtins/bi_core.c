@@ -526,7 +526,7 @@ const Builtin bi_core_table[] = {
     {"log", bi_log, "x:num, base:num?", "Natural logarithm, or to the given base."},
     {"hypot", bi_hypot, "x:num, y:num", "sqrt(x*x + y*y) without overflow."},
     {"sign", bi_sign, "x:num", "-1, 0 or 1."},
-    {"radians", bi_radians, "deg:num", "Degrees to radians."},
+    {"radians", bi_radians, "deg:num", "Degrees to radians (angles are degrees everywhere else)."},
     {"degrees", bi_degrees, "rad:num", "Radians to degrees."},
     {"min", bi_min, "...", "Smallest of the numbers (or of one list)."},
     {"max", bi_max, "...", "Largest of the numbers (or of one list)."},
@@ -567,6 +567,7 @@ const Builtin bi_core_table[] = {
 const BiConst bi_core_consts[] = {
     {"pi", {.type = VAL_NUM, .as.num = 3.14159265358979323846}, "Numbers"},
     {"PI", {.type = VAL_NUM, .as.num = 3.14159265358979323846}, "Numbers"},
+    {"M_PI", {.type = VAL_NUM, .as.num = 3.14159265358979323846}, "Numbers"},
     {"inf", {.type = VAL_NUM, .as.num = HUGE_VAL}, "Numbers"},
     PAL("BLACK", 0, 0x00, 0x00, 0x00),
     PAL("BLUE", 1, 0x00, 0x00, 0xAA),

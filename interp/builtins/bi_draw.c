@@ -434,14 +434,15 @@ static Value bi_getpalettesize(Interp *I, BiArgs *a)
 /* color(c) / fill(c): the state calls of the design (and with-items). */
 static Value bi_color_set(Interp *I, BiArgs *a)
 {
-    bgi_setcolor(&I->gs.bgi, col(a, 0));
+    bgi_setcolor(&I->gs.bgi, bi_to_bgi(bi_color_arg(I, a, 0)));
     return val_nil();
 }
 
 static Value bi_fill_set(Interp *I, BiArgs *a)
 {
-    check(I, bgi_setfillstyle(&I->rs, &I->gs.bgi, BGI_SOLID_FILL, col(a, 0)));
-    I->gs.solid_fill = bi_color(a, 0);
+    Color c = bi_color_arg(I, a, 0);
+    check(I, bgi_setfillstyle(&I->rs, &I->gs.bgi, BGI_SOLID_FILL, bi_to_bgi(c)));
+    I->gs.solid_fill = c;
     I->gs.solid_fill_set = true;
     return val_nil();
 }
@@ -539,6 +540,10 @@ static Value bi_arc(Interp *I, BiArgs *a)
 
 static Value bi_ellipse(Interp *I, BiArgs *a)
 {
+    if (!a->given[4] || !a->given[5])
+        bi_error(I, "BGI's ellipse is ellipse(x, y, start, end, rx, ry), an arc from start to "
+                    "end degrees; p5's ellipse(x, y, w, h) is ellipse(x, y, 0, 360, w / 2, h / 2) "
+                    "here, or fillellipse(x, y, w / 2, h / 2) filled");
     check(I, bgi_ellipse(&I->rs, bgs(I), interp_doc(I), INT(0), INT(1), INT(2), INT(3),
                          radius(I, a, 4), radius(I, a, 5)));
     return val_nil();
@@ -940,8 +945,13 @@ const Builtin bi_draw_table[] = {
     {"getpalette", bi_getpalette, "", "The palette as {size, colors} (EGA numbers, -1 for RGB entries)."},
     {"getdefaultpalette", bi_getdefaultpalette, "", "The default palette as {size, colors}."},
     {"getpalettesize", bi_getpalettesize, "", "The number of palette entries (16)."},
-    {"color", bi_color_set, "c:color", "Set the drawing colour (as a with-item, only inside the block)."},
-    {"fill", bi_fill_set, "c:color", "Set a solid fill colour for shapes and 3D solids."},
+    {"color", bi_color_set, "c:color|num, g:num?, b:num?, a:num?",
+     "Set the drawing colour: color(RED), color(255, 128, 0) (as a with-item, only inside the "
+     "block)."},
+    {"fill", bi_fill_set, "c:color|num, g:num?, b:num?, a:num?",
+     "Set a solid fill colour for the filled shapes (bar, fillellipse, fillpoly, polygon(fill: "
+     "true), ...) and 3D solids: fill(RED), fill(255, 0, 0) as in p5.js. Outlines (circle, "
+     "rectangle) stay outlines."},
     {"antialias", bi_antialias, "on:bool", "Anti-aliased lines, polygons and curves (off: exact BGI pixels)."},
     {"linewidth", bi_linewidth, "thickness:int", "Line thickness in pixels (keeps the line style)."},
     {"putpixel", bi_putpixel, "x:int, y:int, color:color?", "Set one pixel (default: the drawing colour)."},
@@ -957,7 +967,9 @@ const Builtin bi_draw_table[] = {
     {"circle", bi_circle, "x:int, y:int, r:int", "A circle outline (thickness, not style)."},
     {"arc", bi_arc, "x:int, y:int, start:int, end:int, r:int",
      "A circular arc, degrees counter-clockwise from 3 o'clock."},
-    {"ellipse", bi_ellipse, "x:int, y:int, start:int, end:int, rx:int, ry:int", "An elliptical arc."},
+    {"ellipse", bi_ellipse, "x:int, y:int, start:int, end:int, rx:int?, ry:int?",
+     "An elliptical arc from start to end degrees, counter-clockwise from 3 o'clock (BGI's six "
+     "arguments; ellipse(x, y, 0, 360, rx, ry) is the whole ellipse)."},
     {"fillellipse", bi_fillellipse, "x:int, y:int, rx:int, ry:int", "A filled, outlined ellipse."},
     {"pieslice", bi_pieslice, "x:int, y:int, start:int, end:int, r:int", "A filled, outlined circular sector."},
     {"sector", bi_sector, "x:int, y:int, start:int, end:int, rx:int, ry:int", "A filled, outlined elliptical sector."},

@@ -1241,9 +1241,29 @@ static Value bi_outer_glow(Interp *I, BiArgs *a)
     return val_nil();
 }
 
+/* stroke() is also p5.js's outline colour: stroke(RED), stroke(255, 0, 0)
+ * and stroke(255) (out of the style's sizes) get the gfxlab way instead of
+ * a layer style nobody asked for. */
+_Noreturn static void stroke_p5(Interp *I, BiArgs *a, int i)
+{
+    bi_arg_error(I, a, i, "stroke(size, color, position) is the layer style, an outline around "
+                          "the layer's pixels; p5.js's stroke colour is setcolor(c) or color(c) "
+                          "here, and its strokeWeight linewidth(n)");
+}
+
 static Value bi_stroke(Interp *I, BiArgs *a)
 {
     static const StyleArgs sa = {-1, -1, -1, 1, 3, -1, 4, 0, 2, 5};
+    if (a->v[0].type == VAL_COLOR)
+        stroke_p5(I, a, 0);
+    if (a->v[2].type == VAL_NUM)
+        stroke_p5(I, a, 2);
+    if (a->given[0] && !(bi_num(a, 0) >= 1 && bi_num(a, 0) <= 250)) {
+        char num[32];
+        val_format_num(num, sizeof num, bi_num(a, 0));
+        bi_arg_error(I, a, 0, "the size of a stroke is 1..250 pixels (as in Photoshop), got %s; "
+                              "p5.js's stroke colour is setcolor(c) or color(c) here", num);
+    }
     style_set(I, a, &sa, IMG_STYLE_STROKE);
     return val_nil();
 }
@@ -1530,9 +1550,10 @@ const Builtin bi_img_table[] = {
     {"outer_glow", bi_outer_glow, "blur:num?, " STYLE_TAIL,
      "Outer glow (default #ffffbe 75% screen, blur 4)."},
     {"stroke", bi_stroke,
-     "size:int?, color:color?, position:str?, opacity:num?, blend:str?, layer:str?",
-     "Stroke of the layer's outline (default black, 3 px, \"outside\"; also \"inside\", "
-     "\"center\")."},
+     "size:int|color?, color:color?, position:str|num?, opacity:num?, blend:str?, layer:str?",
+     "Layer style: a stroke of the layer's outline, size 1..250 px (default black, 3 px, "
+     "\"outside\"; also \"inside\", \"center\"). Not p5.js's stroke colour: that is "
+     "setcolor(c)."},
     {"clear_style", bi_clear_style, "kind:str?, layer:str?",
      "Switch a layer style off (\"drop-shadow\", ...; default all)."},
     /* selections */
