@@ -129,6 +129,29 @@ extern const BiConst bi_anim_consts[];
 extern const Builtin bi_color_table[];
 extern const BiConst bi_color_consts[];
 
+/* {====== Transforms in effect (bi_xform.c) ======} */
+
+/* Does builtin b make a transform (translate, rotate, ...), so that a call
+ * written as a statement applies it? */
+bool bi_makes_xform(const Builtin *b);
+
+/* Raise the error for 2D drawing under a 3D transform (solid false) or a
+ * solid under a 2D transform (solid true). */
+_Noreturn void bi_mixed_dims(Interp *I, bool solid);
+
+/* Call before 2D drawing / before adding 3D geometry: a transform of the
+ * other dimension in effect is an error, never ignored. */
+static inline void bi_need_2d(Interp *I)
+{
+    if (I->gs.xf3_at)
+        bi_mixed_dims(I, false);
+}
+static inline void bi_need_3d(Interp *I)
+{
+    if (I->gs.xf2_at)
+        bi_mixed_dims(I, true);
+}
+
 /* What an undefined name from p5.js, Processing or C is called in gfxlab
  * ("p5's rect(x, y, w, h) is rectangle(...) here"), or NULL (bi_habits.c). */
 const char *bi_habit_hint(const char *name);

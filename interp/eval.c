@@ -216,7 +216,9 @@ static Value xform_mul(Interp *I, const Ast *n, Value a, Value b)
         ObjXform *y = AS_XFORM(b);
         int dim = x->dim > y->dim ? x->dim : y->dim;
         if ((x->dim != dim && !x->uniform) || (y->dim != dim && !y->uniform))
-            rt_error(I, n, "cannot combine a %dD and a %dD transform", x->dim, y->dim);
+            rt_error(I, n, "cannot combine a %dD and a %dD transform (2D transforms act on 2D "
+                           "drawing, 3D ones on solids; rotate_z(deg) is the 3D turn about z)",
+                     x->dim, y->dim);
         double m[16], ta[16], tb[16];
         ev_mat_mul(dim + 1, xform_in(x, dim, ta), xform_in(y, dim, tb), m);
         Value out = val_xform(I, dim, m);
@@ -1021,6 +1023,8 @@ void ev_apply_state(Interp *I, Value v, const Ast *at)
             ev_mat_mul(4, I->gs.xf3, xform_in(x, 3, u), m);
             memcpy(I->gs.xf3, m, sizeof(double) * 16);
         }
+        if (!x->uniform) /* solids refuse a 2D transform, 2D drawing a 3D one */
+            *(x->dim == 2 ? &I->gs.xf2_at : &I->gs.xf3_at) = at;
         return;
     }
     if (v.type == VAL_COLOR) {
@@ -1043,6 +1047,81 @@ static int exec_with(Interp *I, const Ast *n)
     if (I->ngstack != mark)
         rt_error(I, n, "unbalanced push()/pop() inside 'with' (%d left open)", I->ngstack - mark);
     ev_gpop(I, n);
+    return st;
+}
+
+/* {====== Transform statements ======}
+ * translate(100, 100) or rotate(45) written as a statement (Processing's
+ * habit) composes onto the current transform until the end of the block
+ * it is written in (or the with block, or a pop()). A block that holds
+ * such statements runs as x_block_xf: the first one saves the transform,
+ * and the block's end puts it back. */
+
+typedef struct EvXfScope {
+    bool saved;
+    int ngstack;               /* push() depth when saved: a pop() since wins */
+    double xf[9], xf3[16];
+    const Ast *xf2_at, *xf3_at;
+} EvXfScope;
+
+/* Could this expression statement yield a transform to apply? A call of a
+ * function value or of a builtin that makes transforms. */
+static bool may_yield_xform(const Ast *e)
+{
+    if (e->kind != AST_CALL)
+        return false;
+    if (e->a->kind != AST_IDENT || e->a->scope != SC_BUILTIN)
+        return true;
+    return bi_makes_xform(e->a->ref);
+}
+
+static bool block_has_xform_stmt(const Ast *block)
+{
+    for (int i = 0; i < block->nitems; i++)
+        if (block->items[i]->kind == AST_EXPR && may_yield_xform(block->items[i]->a))
+            return true;
+    return false;
+}
+
+static void xf_statement(Interp *I, Value v, const Ast *at)
+{
+    EvXfScope *sc = I->xf_scope;
+    if (sc && !sc->saved) {
+        sc->saved = true;
+        sc->ngstack = I->ngstack;
+        memcpy(sc->xf, I->gs.xf, sizeof sc->xf);
+        memcpy(sc->xf3, I->gs.xf3, sizeof sc->xf3);
+        sc->xf2_at = I->gs.xf2_at;
+        sc->xf3_at = I->gs.xf3_at;
+    }
+    ev_apply_state(I, v, at);
+}
+
+static int x_expr_xf(Interp *I, const Ast *n)
+{
+    Value v = EVAL(n->a);
+    if (val_is(v, OBJ_XFORM))
+        xf_statement(I, v, n->a);
+    int p = I->pending;
+    I->pending = EV_NORMAL;
+    return p;
+}
+
+static int block_items(Interp *I, const Ast *block);
+
+static int x_block_xf(Interp *I, const Ast *n)
+{
+    EvXfScope sc = {.saved = false};
+    EvXfScope *outer = I->xf_scope;
+    I->xf_scope = &sc;
+    int st = block_items(I, n);
+    I->xf_scope = outer;
+    if (sc.saved && I->ngstack == sc.ngstack) {
+        memcpy(I->gs.xf, sc.xf, sizeof sc.xf);
+        memcpy(I->gs.xf3, sc.xf3, sizeof sc.xf3);
+        I->gs.xf2_at = sc.xf2_at;
+        I->gs.xf3_at = sc.xf3_at;
+    }
     return st;
 }
 
@@ -1144,7 +1223,7 @@ static ExecFn assign_handler(const Ast *n)
 static ExecFn stmt_handler(const Ast *n)
 {
     switch (n->kind) {
-    case AST_EXPR: return x_expr;
+    case AST_EXPR: return may_yield_xform(n->a) ? x_expr_xf : x_expr;
     case AST_ASSIGN: return assign_handler(n);
     case AST_LET: return x_let;
     case AST_INCDEC:
@@ -1158,7 +1237,10 @@ static ExecFn stmt_handler(const Ast *n)
     case AST_RETURN: return exec_return;
     case AST_FN: return x_fn;
     case AST_WITH: return exec_with;
-    case AST_BLOCK: return n->nitems == 1 ? x_block1 : n->nitems == 0 ? x_block0 : ev_exec_block;
+    case AST_BLOCK:
+        if (block_has_xform_stmt(n))
+            return x_block_xf;
+        return n->nitems == 1 ? x_block1 : n->nitems == 0 ? x_block0 : ev_exec_block;
     default: return x_bad;
     }
 }
@@ -1187,6 +1269,13 @@ void ev_prepare(Ast *n)
 }
 
 int ev_exec_block(Interp *I, const Ast *block)
+{
+    if (block->run == (void (*)(void))x_block_xf)
+        return x_block_xf(I, block);
+    return block_items(I, block);
+}
+
+static int block_items(Interp *I, const Ast *block)
 {
     for (int i = 0; i < block->nitems; i++) {
         const Ast *s = block->items[i];
@@ -1218,6 +1307,7 @@ void ev_run_chunk(Interp *I, const Ast *root, bool repl)
         I->stack[base + (size_t)i] = val_undef();
     I->sp = base + (size_t)root->nslots;
     I->fp = base;
+    I->xf_scope = NULL; /* top-level transform statements last to the end */
     /* functions first, so calls may precede definitions */
     for (int i = 0; i < root->nitems; i++)
         if (root->items[i]->kind == AST_FN)
@@ -1230,7 +1320,10 @@ void ev_run_chunk(Interp *I, const Ast *root, bool repl)
             continue;
         if (repl && s->kind == AST_EXPR) {
             I->cur_stmt = s;
-            echo(I, EVAL(s->a));
+            Value v = EVAL(s->a);
+            if (val_is(v, OBJ_XFORM) && may_yield_xform(s->a))
+                xf_statement(I, v, s->a); /* as in a script, and shown */
+            echo(I, v);
             I->pending = EV_NORMAL;
         } else {
             EXEC(s);

@@ -188,6 +188,7 @@ int interp_pcall(Interp *I, void (*fn)(Interp *, void *), void *ud)
     size_t sp = I->sp, fp = I->fp;
     int depth = I->depth, nframes = I->nframes, ngstack = I->ngstack;
     const Source *src = I->cur_src;
+    struct EvXfScope *xf_scope = I->xf_scope;
     I->jmp = &j;
     if (setjmp(j.buf) == 0) {
         fn(I, ud);
@@ -204,6 +205,7 @@ int interp_pcall(Interp *I, void (*fn)(Interp *, void *), void *ud)
     I->depth = depth;
     I->nframes = nframes;
     I->cur_src = src;
+    I->xf_scope = xf_scope;
     I->cur_call = NULL;
     I->cur_bi = NULL;
     I->pending = 0;

@@ -221,6 +221,7 @@ static Color list_color(Value list, int k)
 /* The current model transform, checked to be finite. */
 static M3Mat4 model_matrix(Interp *I)
 {
+    bi_need_3d(I);
     M3Mat4 m;
     memcpy(&m.m[0][0], I->gs.xf3, sizeof m.m);
     if (!m3_mat_finite(&m))

@@ -13,13 +13,21 @@
 /* {====== Conversions ======} */
 
 /* The BGI state with the current 2D transform copied in. */
-static BgiState *bgs(Interp *I)
+static BgiState *bgs_raw(Interp *I)
 {
     BgiState *st = &I->gs.bgi;
     const double *m = I->gs.xf;
     st->m[0] = m[0], st->m[1] = m[3], st->m[2] = m[1];
     st->m[3] = m[4], st->m[4] = m[2], st->m[5] = m[5];
     return st;
+}
+
+/* The same for a call that draws or maps coordinates: a 3D transform in
+ * effect is an error (it has no meaning on the 2D screen). */
+static BgiState *bgs(Interp *I)
+{
+    bi_need_2d(I);
+    return bgs_raw(I);
 }
 
 static void check(Interp *I, int rc)
@@ -105,7 +113,7 @@ static Value bi_initgraph(Interp *I, BiArgs *a)
         I->doc_w = 640;
         I->doc_h = 480;
     }
-    bgi_initgraph(bgs(I), interp_doc(I));
+    bgi_initgraph(bgs_raw(I), interp_doc(I));
     return val_nil();
 }
 
@@ -120,7 +128,7 @@ static Value bi_initwindow(Interp *I, BiArgs *a)
     I->doc_w = w;
     I->doc_h = h;
     bgi_state_init(&I->gs.bgi, w, h);
-    bgi_initgraph(bgs(I), interp_doc(I));
+    bgi_initgraph(bgs_raw(I), interp_doc(I));
     return val_num(0);
 }
 
@@ -164,28 +172,28 @@ static Value bi_grapherrormsg(Interp *I, BiArgs *a)
 static Value bi_graphdefaults(Interp *I, BiArgs *a)
 {
     (void)a;
-    bgi_graphdefaults(bgs(I), interp_doc(I));
+    bgi_graphdefaults(bgs_raw(I), interp_doc(I));
     return val_nil();
 }
 
 static Value bi_cleardevice(Interp *I, BiArgs *a)
 {
     (void)a;
-    bgi_cleardevice(bgs(I), interp_doc(I));
+    bgi_cleardevice(bgs_raw(I), interp_doc(I));
     return val_nil();
 }
 
 static Value bi_clearviewport(Interp *I, BiArgs *a)
 {
     (void)a;
-    bgi_clearviewport(bgs(I), interp_doc(I));
+    bgi_clearviewport(bgs_raw(I), interp_doc(I));
     return val_nil();
 }
 
 static Value bi_setviewport(Interp *I, BiArgs *a)
 {
     ImgDoc *d = interp_doc(I);
-    check(I, bgi_setviewport(&I->rs, bgs(I), d, INT(0), INT(1), INT(2), INT(3), INT(4)));
+    check(I, bgi_setviewport(&I->rs, bgs_raw(I), d, INT(0), INT(1), INT(2), INT(3), INT(4)));
     return val_nil();
 }
 

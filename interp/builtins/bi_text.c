@@ -138,6 +138,7 @@ static void make_style(Interp *I, BiArgs *a, int base, TxtStyle *st)
 
 static Value bi_text(Interp *I, BiArgs *a)
 {
+    bi_need_2d(I);
     TxtStyle st;
     make_style(I, a, 3, &st);
     const double *m = I->gs.xf;

@@ -405,6 +405,49 @@ static Value bi_rows(Interp *I, BiArgs *a)
     return out;
 }
 
+/* {====== Transforms in effect ======} */
+
+bool bi_makes_xform(const Builtin *b)
+{
+    static const char *const makers[] = {"translate", "scale", "rotate", "rotate_x", "rotate_y",
+                                         "rotate_z", "reflect", "shear", "shear3", "matrix",
+                                         "along", NULL};
+    for (int i = 0; makers[i]; i++)
+        if (strcmp(b->name, makers[i]) == 0)
+            return true;
+    return false;
+}
+
+/* "rotate_y(...) (line 3)": what set the transform, for messages. */
+static void xform_source(const Ast *at, char *buf, size_t cap)
+{
+    const Ast *callee = at && at->kind == AST_CALL ? at->a : NULL;
+    if (callee && callee->kind == AST_IDENT)
+        snprintf(buf, cap, "%s(...) (line %d)", callee->str, at->loc.first_line);
+    else if (at && at->kind == AST_IDENT)
+        snprintf(buf, cap, "'%s' (line %d)", at->str, at->loc.first_line);
+    else if (at)
+        snprintf(buf, cap, "of line %d", at->loc.first_line);
+    else
+        snprintf(buf, cap, "in effect");
+}
+
+void bi_mixed_dims(Interp *I, bool solid)
+{
+    char src[160];
+    if (solid) {
+        xform_source(I->gs.xf2_at, src, sizeof src);
+        bi_error(I, "the 2D transform %s does not apply to 3D: solids take 3D transforms "
+                    "(rotate_z(deg) turns about z, translate(x, y, z), scale(sx, sy, sz)); end "
+                    "the 2D transform first (a with block, or push() and pop())", src);
+    }
+    xform_source(I->gs.xf3_at, src, sizeof src);
+    bi_error(I, "the 3D transform %s does not apply to 2D drawing, which takes 2D transforms "
+                "(rotate(deg), translate(x, y), scale(sx, sy)); draw in 3D with solids and "
+                "line3d(), or end the 3D transform first (a with block, or push() and pop())",
+             src);
+}
+
 const Builtin bi_xform_table[] = {
     {"translate", bi_translate, "x:num|point|point3, y:num?, z:num?",
      "Translation by (x, y) in 2D, or (x, y, z) in 3D."},

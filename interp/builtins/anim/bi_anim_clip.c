@@ -127,6 +127,8 @@ static void placement_xform(Interp *I, BiArgs *a)
     double m[9] = {c * sx, -s * sy, x, s * sx, c * sy, y, 0, 0, 1}, out[9];
     ev_mat_mul(3, I->gs.xf, m, out);
     memcpy(I->gs.xf, out, sizeof out);
+    if (a->given[1] || a->given[2] || a->given[3])
+        I->gs.xf2_at = a->call; /* a 2D placement: solids in the clip refuse it */
 }
 
 static void call_clip(Interp *I, void *ud)

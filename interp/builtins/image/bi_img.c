@@ -519,6 +519,7 @@ static Value bi_load_frames(Interp *I, BiArgs *a)
  * rotates, shears or mirrors. */
 static void image_xform(Interp *I, double *sx, double *sy, double *tx, double *ty)
 {
+    bi_need_2d(I);
     const double *m = I->gs.xf;
     if (m[1] != 0 || m[3] != 0 || m[0] <= 0 || m[4] <= 0)
         bi_error(I, "images are drawn with translate and scale only (the current transform "
