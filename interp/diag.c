@@ -73,6 +73,17 @@ void diag_print(FILE *f, const ErrorInfo *e)
         fprintf(f, "  ... and %d more calls\n", e->trace_total);
 }
 
+void diag_warning(FILE *f, const Source *src, SrcLoc loc, const char *fmt, ...)
+{
+    char msg[400];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    fprintf(f, "%s:%d:%d: warning: %s\n", src->name, loc.first_line, loc.first_column, msg);
+    print_excerpt(f, src, loc);
+}
+
 void diag_plain(FILE *f, const char *fmt, ...)
 {
     va_list ap;

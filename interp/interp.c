@@ -3,6 +3,7 @@
 
 #include "builtins.h"
 #include "eval.h"
+#include "lint.h"
 #include "parse.h"
 #include "resolve.h"
 #include "xmath.h"
@@ -500,6 +501,8 @@ static void run_protected(Interp *I, void *ud)
 {
     RunArgs *ra = ud;
     rv_resolve_chunk(I, ra->root);
+    if (!ra->repl)
+        lint_chunk(I, ra->root);
     ev_prepare(ra->root);
     if (ra->run)
         ev_run_chunk(I, ra->root, ra->repl);

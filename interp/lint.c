@@ -1,0 +1,128 @@
+/* lint: warnings found in a resolved chunk before it runs (see lint.h). */
+#include "lint.h"
+
+#include "builtins.h"
+#include "diag.h"
+#include "resolve.h"
+
+#include <string.h>
+
+/* Builtins whose value is all they do. A call of one written as a
+ * statement computes something and throws it away. */
+static const char *const pure[] = {
+    /* core */
+    "str", "num", "type", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sqrt", "abs",
+    "floor", "ceil", "round", "trunc", "int", "pow", "exp", "log", "hypot", "sign", "radians",
+    "degrees", "min", "max", "clamp", "lerp", "len", "upper", "lower", "substr", "find", "split",
+    "join", "replace", "range", "contains", "rgb", "rgba", "hsv", "gray", "grey",
+    /* transforms (the makers apply as statements; these only compute) */
+    "identity", "inverse", "determinant", "apply", "transform", "rows",
+    /* queries of the BGI state and the raster algorithms that return geometry */
+    "getcolor", "getbkcolor", "getmaxcolor", "getx", "gety", "getpixel", "getviewsettings",
+    "getfillsettings", "getfillpattern", "getlinesettings", "getpalette", "getdefaultpalette",
+    "getpalettesize", "getaspectratio", "getarccoords", "gettextsettings", "textwidth",
+    "textheight", "imagesize", "getmaxx", "getmaxy", "outcode", "cohen_sutherland",
+    "liang_barsky", "sutherland_hodgman", "canvas_hash", "text_size", "text_metrics",
+    /* 3D, animation, images */
+    "stats", "mesh_info", "mesh", "depth_image", "project", "ease", "tween", "keys",
+    "motion_path", "path_point", "path_angle", "path_length", "recorded_frames", "load",
+    "load_frames", "pixel", "snapshot", "layer_image", "layers", "current_layer", "layer_info",
+    "selection", "selection_bounds", "channels", "rgb_to_lab", "lab_to_rgb", "rgb_to_cmyk",
+    "cmyk_to_rgb", "rgb_to_hsv", "rgb_to_hsl", "hsl_to_rgb", "resize", "crop", "trim", "extent",
+    "fit", "quantize", "psnr", "color_count", NULL};
+
+/* Builtins that return a new image, which students expect to change in place. */
+static const char *const new_image[] = {"resize", "crop", "trim", "extent", "fit", "quantize",
+                                        NULL};
+
+static bool listed(const char *const *names, const char *name)
+{
+    for (int i = 0; names[i]; i++)
+        if (strcmp(names[i], name) == 0)
+            return true;
+    return false;
+}
+
+/* The builtin a call calls directly, or NULL. */
+static const Builtin *callee(const Ast *e)
+{
+    if (e->kind != AST_CALL || e->a->kind != AST_IDENT || e->a->scope != SC_BUILTIN)
+        return NULL;
+    return e->a->ref;
+}
+
+static void warn_unused(Interp *I, const Ast *e)
+{
+    const Source *src = I->cur_src;
+    if (e->kind == AST_CALL) {
+        const Builtin *b = callee(e);
+        if (!b || !listed(pure, b->name))
+            return;
+        if (listed(new_image, b->name))
+            diag_warning(stderr, src, e->loc,
+                         "the image %s() returns is not used (it makes a new image: keep it, as in "
+                         "img = %s(img, ...))", b->name, b->name);
+        else if (strcmp(b->name, "load") == 0)
+            diag_warning(stderr, src, e->loc,
+                         "the image load() returns is not used (draw it with image(load(...)))");
+        else
+            diag_warning(stderr, src, e->loc, "the value of %s() is not used", b->name);
+        return;
+    }
+    if (e->kind == AST_BINARY && (e->op == OP_AND || e->op == OP_OR))
+        return; /* ok && draw(): the right side runs for its effect */
+    if (e->kind == AST_BINARY && e->op == OP_EQ)
+        diag_warning(stderr, src, e->loc,
+                     "the value of this comparison is not used (to assign, write '=')");
+    else
+        diag_warning(stderr, src, e->loc, "the value of this expression is not used");
+}
+
+/* A transform statement lasts until its block ends: as the last statement
+ * of a block it changes nothing. */
+static void warn_last_xform(Interp *I, const Ast *e)
+{
+    const Builtin *b = callee(e);
+    if (b && bi_makes_xform(b))
+        diag_warning(stderr, I->cur_src, e->loc,
+                     "%s() as the last statement of a block has no effect (a transform "
+                     "statement lasts until its block ends; return it from a function, or call "
+                     "it where you draw)", b->name);
+}
+
+static void walk(Interp *I, const Ast *n, bool top);
+
+static void walk_block(Interp *I, const Ast *block, bool top)
+{
+    for (int i = 0; i < block->nitems; i++) {
+        const Ast *s = block->items[i];
+        if (s->kind == AST_EXPR) {
+            warn_unused(I, s->a);
+            if (!top && i == block->nitems - 1)
+                warn_last_xform(I, s->a);
+        }
+        walk(I, s, false);
+    }
+}
+
+static void walk(Interp *I, const Ast *n, bool top)
+{
+    if (!n)
+        return;
+    if (n->kind == AST_BLOCK) {
+        walk_block(I, n, top);
+        return;
+    }
+    walk(I, n->a, false);
+    walk(I, n->b, false);
+    walk(I, n->c, false);
+    walk(I, n->d, false);
+    if (n->kind != AST_STR)
+        for (int i = 0; i < n->nitems; i++)
+            walk(I, n->items[i], false);
+}
+
+void lint_chunk(Interp *I, const Ast *root)
+{
+    walk(I, root, true);
+}
