@@ -27,6 +27,7 @@ static const BiDomain domains[] = {
     {"BGI drawing (graphics.h) and raster algorithms", bi_draw_table, bi_no_consts},
     {"Text (FreeType)", bi_text_table, bi_no_consts},
     {"3D solids, camera and hidden-surface removal", bi_3d_table, bi_3d_consts},
+    {"3D lines, points, axes and projected points", bi_3d_draw_table, bi_no_consts},
     {"Images: loading, layers, masks, blending, adjustments, filters, colour modes", bi_img_table,
      bi_img_consts},
     {"Images for the web: resizing, quantizing, optimizing, web pages", bi_io_table, bi_io_consts},

@@ -120,6 +120,7 @@ extern const Builtin bi_draw_table[];
 extern const Builtin bi_text_table[];
 extern const Builtin bi_3d_table[];
 extern const BiConst bi_3d_consts[];
+extern const Builtin bi_3d_draw_table[];
 extern const Builtin bi_img_table[];
 extern const BiConst bi_img_consts[];
 extern const Builtin bi_io_table[];

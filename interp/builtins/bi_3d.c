@@ -11,23 +11,13 @@
  * viewport and shading are settings of the scene: they persist until
  * changed. docs/lang/3d.md explains the decisions.
  *
- * State: I->d3 (a Bi3D, created on first use, freed by bi_3d_free) owns the
- * M3Scene, which owns its solids and one reference to each solid's mesh.
- * Mesh values (load_obj, mesh) are natives holding one reference each. */
+ * State: the Bi3D of bi_3d.h. Mesh values (load_obj, mesh) are natives
+ * holding one reference each. */
+#include "bi_3d.h"
 #include "bi_image.h"
-#include "builtins.h"
-#include "render3d/m3.h"
 
 #include <math.h>
 #include <string.h>
-
-/* The 3D domain's state. */
-typedef struct Bi3D {
-    M3Scene *sc;       /* solids, camera, projection, viewport, last stats and depth */
-    M3Shading shading; /* shading() setting: flat (default) or none */
-    bool rendered;     /* render() ran at least once (stats are meaningful) */
-    char method[40];   /* method name of the last render, as given */
-} Bi3D;
 
 /* Scene defaults when a script sets none: the camera of DESIGN.md's lab
  * example, which frames a scene of unit-size solids around the origin. */
@@ -65,7 +55,7 @@ void bi_3d_mark(Interp *I)
 
 /* Raise the runtime's failure as an error of the current builtin, without
  * repeating its name when the runtime's reason already starts with it. */
-_Noreturn static void fail3(Interp *I, int rc)
+void bi_3d_fail(Interp *I, int rc)
 {
     if (rc == RS_STOP || I->rs.stopped)
         interp_rs_fail(I, RS_STOP);
@@ -76,8 +66,7 @@ _Noreturn static void fail3(Interp *I, int rc)
     bi_error(I, "%s", msg[0] ? msg : "failed");
 }
 
-/* The domain state, created with the default camera on first use. */
-static Bi3D *d3(Interp *I)
+Bi3D *bi_3d_state(Interp *I)
 {
     if (I->d3)
         return I->d3;
@@ -89,7 +78,7 @@ static Bi3D *d3(Interp *I)
         m3_scene_perspective(&I->rs, d->sc, DEFAULT_FOV, DEFAULT_NEAR, DEFAULT_FAR)) {
         m3_scene_free(&I->rs, d->sc);
         gfx_free(I, d, sizeof *d);
-        fail3(I, RS_ERR);
+        bi_3d_fail(I, RS_ERR);
     }
     d->sc->max_faces = SCENE_MAX_FACES;
     d->shading = M3_SHADE_FLAT;
@@ -218,8 +207,7 @@ static Color list_color(Value list, int k)
 
 /* {====== Adding solids ======} */
 
-/* The current model transform, checked to be finite. */
-static M3Mat4 model_matrix(Interp *I)
+M3Mat4 bi_3d_model(Interp *I)
 {
     bi_need_3d(I);
     M3Mat4 m;
@@ -250,7 +238,7 @@ static Value add_solid(Interp *I, BiArgs *a, M3Mesh *m, int ci, const M3Mat4 *mo
 {
     Bi3D *d = I->d3;
     if (!m)
-        fail3(I, RS_ERR);
+        bi_3d_fail(I, RS_ERR);
     if (d->sc->nfaces + m->nfaces > d->sc->max_faces) {
         long long have = d->sc->nfaces;
         m3_mesh_free(&I->rs, m);
@@ -274,7 +262,7 @@ static Value add_solid(Interp *I, BiArgs *a, M3Mesh *m, int ci, const M3Mat4 *mo
     rs_free(&I->rs, faces);
     m3_mesh_free(&I->rs, m);
     if (rc != RS_OK)
-        fail3(I, rc);
+        bi_3d_fail(I, rc);
     return val_nil();
 }
 
@@ -282,8 +270,8 @@ static Value add_solid(Interp *I, BiArgs *a, M3Mesh *m, int ci, const M3Mat4 *mo
  * scene exists, the transform is finite, the face colours are colours. */
 static M3Mat4 solid_prologue(Interp *I, BiArgs *a, int ci)
 {
-    d3(I);
-    M3Mat4 m = model_matrix(I);
+    bi_3d_state(I);
+    M3Mat4 m = bi_3d_model(I);
     check_colors(I, a, ci);
     return m;
 }
@@ -510,7 +498,7 @@ static Value bi_mesh(Interp *I, BiArgs *a)
         if (strncmp(msg, "mesh: ", 6) == 0)
             msg += 6;
         if (I->rs.stopped || strcmp(msg, "out of memory") == 0)
-            fail3(I, RS_ERR);
+            bi_3d_fail(I, RS_ERR);
         bi_arg_error(I, a, strncmp(msg, "face", 4) == 0 ? 1 : 0, "%s", msg);
     }
     return mesh_value(I, m);
@@ -565,7 +553,7 @@ static Value bi_mesh_info(Interp *I, BiArgs *a)
     M3Mesh *m = mesh_arg(I, a, 0);
     long open = 0, bad = 0;
     if (m3_mesh_check_closed(&I->rs, m, &open, &bad) != RS_OK)
-        fail3(I, RS_ERR);
+        bi_3d_fail(I, RS_ERR);
     static const char *const names[] = {"vertices", "faces", "open_edges", "inconsistent",
                                         "closed"};
     Value v[] = {val_num(m->nverts), val_num(m->nfaces), val_num((double)open),
@@ -620,19 +608,88 @@ static M3Shading shading_arg(Interp *I, BiArgs *a, int i)
 static Value bi_shading(Interp *I, BiArgs *a)
 {
     M3Shading s = shading_arg(I, a, 0);
-    d3(I)->shading = s;
+    bi_3d_state(I)->shading = s;
     return val_nil();
 }
 
 /* {====== Camera and projections ======} */
 
-/* camera(eye:, at:, up:): what is not given stays as it was, except up,
- * which defaults to +y (or -z when looking straight down or up). */
+/* The bounding sphere of the scene's solids in world space; false if the
+ * scene is empty. Centre: the middle of the bounding box. */
+static bool scene_sphere(const M3Scene *sc, M3Vec3 *centre, double *radius)
+{
+    M3Vec3 lo = m3_vec3(INFINITY, INFINITY, INFINITY), hi = m3_mulv(lo, -1);
+    for (int i = 0; i < sc->nsolids; i++)
+        for (int k = 0; k < sc->solids[i].mesh->nverts; k++) {
+            M3Vec3 p = m3_apply_point(&sc->solids[i].model, sc->solids[i].mesh->v[k]);
+            lo = m3_vec3(fmin(lo.x, p.x), fmin(lo.y, p.y), fmin(lo.z, p.z));
+            hi = m3_vec3(fmax(hi.x, p.x), fmax(hi.y, p.y), fmax(hi.z, p.z));
+        }
+    if (!(lo.x <= hi.x))
+        return false;
+    *centre = m3_mulv(m3_add(lo, hi), 0.5);
+    *radius = 0;
+    for (int i = 0; i < sc->nsolids; i++)
+        for (int k = 0; k < sc->solids[i].mesh->nverts; k++) {
+            M3Vec3 p = m3_apply_point(&sc->solids[i].model, sc->solids[i].mesh->v[k]);
+            *radius = fmax(*radius, m3_length(m3_sub(p, *centre)));
+        }
+    if (*radius == 0)
+        *radius = 1; /* a single point: frame a unit around it */
+    return true;
+}
+
+/* camera(fit: true): look at the centre of the scene's solids from the
+ * camera's direction, from the distance at which their bounding sphere
+ * fills the view with a 10% margin (a parallel view gets the height). */
+static void camera_fit(Interp *I, Bi3D *d, M3Vec3 *eye, M3Vec3 *at)
+{
+    M3Vec3 c;
+    double r;
+    if (!scene_sphere(d->sc, &c, &r))
+        bi_error(I, "fit: true frames the solids of the scene, and it has none yet (add them "
+                    "first, then call camera(fit: true) before render())");
+    int vx, vy, vw, vh;
+    bi_3d_viewport(I, d->sc, &vx, &vy, &vw, &vh);
+    double aspect = (double)vw / vh, margin = 1.1;
+    M3Vec3 dir = m3_normalize(m3_sub(*eye, *at));
+    M3Projection p = d->sc->proj;
+    if (p.kind == M3_PROJ_PERSPECTIVE) {
+        double half = p.fov / 2 * M_PI / 180;
+        double halfx = atan(tan(half) * aspect);
+        double dist = margin * r / sin(fmin(half, halfx));
+        *eye = m3_add(c, m3_mulv(dir, dist));
+        if (dist + r > p.far && m3_scene_perspective(&I->rs, d->sc, p.fov, p.near,
+                                                      2 * (dist + r)) != RS_OK)
+            bi_3d_fail(I, RS_ERR);
+    } else {
+        double h = 2 * margin * r / (aspect < 1 ? aspect : 1);
+        double dist = fmax(m3_length(m3_sub(*eye, *at)), 2 * r);
+        *eye = m3_add(c, m3_mulv(dir, dist));
+        int rc = p.kind == M3_PROJ_ORTHO
+                     ? m3_scene_orthographic(&I->rs, d->sc, M3_VIEW_KEEP, h, p.near, p.far)
+                     : m3_scene_oblique(&I->rs, d->sc, p.factor, p.angle, h, p.near, p.far);
+        if (rc != RS_OK)
+            bi_3d_fail(I, rc);
+    }
+    *at = c;
+}
+
+/* camera(eye:, at:, up:, fit:): what is not given stays as it was, except
+ * up, which defaults to +y (or -z when looking straight down or up). */
 static Value bi_camera(Interp *I, BiArgs *a)
 {
-    Bi3D *d = d3(I);
+    Bi3D *d = bi_3d_state(I);
     M3Vec3 eye = a->given[0] ? point_arg(I, a, 0) : d->sc->cam.eye;
     M3Vec3 at = a->given[1] ? point_arg(I, a, 1) : d->sc->cam.at;
+    if (bi_bool(a, 3)) {
+        if (a->given[1])
+            bi_arg_error(I, a, 1, "fit: true chooses where the camera looks (the centre of the "
+                                  "scene): give eye: for the direction, not at:");
+        if (m3_length(m3_sub(at, eye)) == 0)
+            bi_error(I, "the eye and the target are the same point (the camera would look nowhere)");
+        camera_fit(I, d, &eye, &at);
+    }
     M3Vec3 up = m3_vec3(0, 1, 0);
     if (a->given[2]) {
         up = point_arg(I, a, 2);
@@ -644,14 +701,14 @@ static Value bi_camera(Interp *I, BiArgs *a)
     if (m3_length(m3_sub(at, eye)) == 0)
         bi_error(I, "the eye and the target are the same point (the camera would look nowhere)");
     if (m3_scene_camera(&I->rs, d->sc, eye, at, up) != RS_OK)
-        fail3(I, RS_ERR);
+        bi_3d_fail(I, RS_ERR);
     return val_nil();
 }
 
 /* perspective(fov:, near:, far:): fov is the vertical angle in degrees. */
 static Value bi_perspective(Interp *I, BiArgs *a)
 {
-    Bi3D *d = d3(I);
+    Bi3D *d = bi_3d_state(I);
     double fov = bi_num(a, 0), near = bi_num(a, 1), far = bi_num(a, 2);
     char b[32];
     if (!(fov > 0 && fov < 180))
@@ -664,7 +721,7 @@ static Value bi_perspective(Interp *I, BiArgs *a)
         bi_arg_error(I, a, 2, "far must be finite and greater than near, got %s",
                      numtext(far, b, sizeof b));
     if (m3_scene_perspective(&I->rs, d->sc, fov, near, far) != RS_OK)
-        fail3(I, RS_ERR);
+        bi_3d_fail(I, RS_ERR);
     return val_nil();
 }
 
@@ -714,22 +771,22 @@ static M3View view_arg(Interp *I, BiArgs *a, int i)
  * named view around the target or from the camera as it is. */
 static Value bi_orthographic(Interp *I, BiArgs *a)
 {
-    Bi3D *d = d3(I);
+    Bi3D *d = bi_3d_state(I);
     M3View view = view_arg(I, a, 0);
     double h = view_height(I, a, 1, d->sc), near, far;
     near_far(I, a, 2, &near, &far);
     if (m3_scene_orthographic(&I->rs, d->sc, view, h, near, far) != RS_OK)
-        fail3(I, RS_ERR);
+        bi_3d_fail(I, RS_ERR);
     return val_nil();
 }
 
 static Value bi_isometric(Interp *I, BiArgs *a)
 {
-    Bi3D *d = d3(I);
+    Bi3D *d = bi_3d_state(I);
     double h = view_height(I, a, 0, d->sc), near, far;
     near_far(I, a, 1, &near, &far);
     if (m3_scene_orthographic(&I->rs, d->sc, M3_VIEW_ISOMETRIC, h, near, far) != RS_OK)
-        fail3(I, RS_ERR);
+        bi_3d_fail(I, RS_ERR);
     return val_nil();
 }
 
@@ -737,7 +794,7 @@ static Value bi_isometric(Interp *I, BiArgs *a)
  * or cabinet (half length), seen from the front. */
 static Value bi_oblique(Interp *I, BiArgs *a)
 {
-    Bi3D *d = d3(I);
+    Bi3D *d = bi_3d_state(I);
     const char *kind = bi_str(a, 0);
     double factor;
     if (strcmp(kind, "cavalier") == 0)
@@ -757,7 +814,7 @@ static Value bi_oblique(Interp *I, BiArgs *a)
     double h = view_height(I, a, 3, d->sc), near, far;
     near_far(I, a, 4, &near, &far);
     if (m3_scene_oblique(&I->rs, d->sc, factor, angle, h, near, far) != RS_OK)
-        fail3(I, RS_ERR);
+        bi_3d_fail(I, RS_ERR);
     return val_nil();
 }
 
@@ -765,7 +822,7 @@ static Value bi_oblique(Interp *I, BiArgs *a)
  * viewport() goes back to the whole canvas. */
 static Value bi_viewport(Interp *I, BiArgs *a)
 {
-    Bi3D *d = d3(I);
+    Bi3D *d = bi_3d_state(I);
     int given = a->given[0] + a->given[1] + a->given[2] + a->given[3];
     if (given == 0) {
         m3_scene_viewport_reset(d->sc);
@@ -783,15 +840,26 @@ static Value bi_viewport(Interp *I, BiArgs *a)
                          RS_MAX_SIDE, v);
     }
     if (m3_scene_viewport(&I->rs, d->sc, x, y, w, h) != RS_OK)
-        fail3(I, RS_ERR);
+        bi_3d_fail(I, RS_ERR);
     return val_nil();
 }
 
 /* {====== Rendering ======} */
 
+void bi_3d_viewport(Interp *I, const M3Scene *sc, int *x, int *y, int *w, int *h)
+{
+    if (sc->vw > 0) {
+        *x = sc->vx, *y = sc->vy, *w = sc->vw, *h = sc->vh;
+        return;
+    }
+    *x = *y = 0;
+    *w = I->doc ? I->doc->w : I->doc_w;
+    *h = I->doc ? I->doc->h : I->doc_h;
+}
+
 static Value bi_render(Interp *I, BiArgs *a)
 {
-    Bi3D *d = d3(I);
+    Bi3D *d = bi_3d_state(I);
     const char *name = bi_str(a, 0);
     M3RenderOpts o;
     memset(&o, 0, sizeof o);
@@ -805,10 +873,12 @@ static Value bi_render(Interp *I, BiArgs *a)
     int rc = m3_render(&I->rs, d->sc, &cv, &o);
     if (rc != RS_OK) {
         m3_scene_clear(&I->rs, d->sc); /* a scene that cannot render would fail again */
-        fail3(I, rc);
+        bi_3d_fail(I, rc);
     }
     d->rendered = true;
     snprintf(d->method, sizeof d->method, "%s", name);
+    bi_3d_viewport(I, d->sc, &d->rx, &d->ry, &d->rw, &d->rh);
+    d->rproj = d->sc->proj;
     if (!bi_bool(a, 2))
         m3_scene_clear(&I->rs, d->sc);
     return val_nil();
@@ -817,7 +887,7 @@ static Value bi_render(Interp *I, BiArgs *a)
 static Value bi_clear_scene(Interp *I, BiArgs *a)
 {
     (void)a;
-    m3_scene_clear(&I->rs, d3(I)->sc);
+    m3_scene_clear(&I->rs, bi_3d_state(I)->sc);
     return val_nil();
 }
 
@@ -825,7 +895,7 @@ static Value bi_clear_scene(Interp *I, BiArgs *a)
 static Value bi_stats(Interp *I, BiArgs *a)
 {
     (void)a;
-    Bi3D *d = d3(I);
+    Bi3D *d = bi_3d_state(I);
     static const char *const names[] = {
         "method",     "faces_in",    "faces_culled", "faces_clipped", "faces_outside",
         "polygons",   "triangles",   "pixels_written", "depth_tests", "spans",
@@ -844,44 +914,96 @@ static Value bi_stats(Interp *I, BiArgs *a)
     return val_record(I, NF, names, v);
 }
 
-/* The last render's depth buffer as a gray image (fails before a render). */
-static RsImage *depth_rgba(Interp *I)
+/* The distance along the view axis of window depth z (0 near .. 1 far)
+ * under projection p: perspective depth is hyperbolic in the distance,
+ * parallel depth linear. */
+static double view_distance(const M3Projection *p, double z)
 {
-    Bi3D *d = d3(I);
-    if (!d->sc->depth)
+    if (p->kind != M3_PROJ_PERSPECTIVE)
+        return z;
+    double n = p->near, f = p->far;
+    return 2 * f * n / ((f + n) - (2 * z - 1) * (f - n));
+}
+
+/* The part of the depth buffer the last render drew (its viewport, inside
+ * the canvas): *x, *y its corner; false when nothing of it is on the canvas. */
+static bool depth_rect(const Bi3D *d, int *x, int *y, int *w, int *h)
+{
+    int x0 = d->rx < 0 ? 0 : d->rx, y0 = d->ry < 0 ? 0 : d->ry;
+    int x1 = d->rx + d->rw, y1 = d->ry + d->rh;
+    x1 = x1 > d->sc->dw ? d->sc->dw : x1;
+    y1 = y1 > d->sc->dh ? d->sc->dh : y1;
+    *x = x0, *y = y0, *w = x1 - x0, *h = y1 - y0;
+    return *w > 0 && *h > 0;
+}
+
+/* The last render's depth buffer over its viewport as a gray image: the
+ * nearest distance in it white, the farthest gray 48, linear in the
+ * distance from the eye (so a perspective scene is not all but white);
+ * black where nothing was drawn. Fails before a render. */
+static RsImage *depth_rgba(Interp *I, int *ox, int *oy)
+{
+    Bi3D *d = bi_3d_state(I);
+    int x0, y0, w, h;
+    if (!d->sc->depth || !d->rendered)
         bi_error(I, "nothing has been rendered yet (call render() first)");
-    RsImage *im = m3_depth_image(&I->rs, d->sc);
+    if (!depth_rect(d, &x0, &y0, &w, &h))
+        bi_error(I, "the last render's viewport lies outside the canvas");
+    double lo = INFINITY, hi = -INFINITY;
+    for (int y = y0; y < y0 + h; y++)
+        for (int x = x0; x < x0 + w; x++) {
+            float z = d->sc->depth[(size_t)y * d->sc->dw + x];
+            double v = isfinite(z) ? view_distance(&d->rproj, z) : NAN;
+            lo = v < lo ? v : lo;
+            hi = v > hi ? v : hi;
+        }
+    static const uint8_t black[4] = {0, 0, 0, 255};
+    RsImage *im = rs_image_new(&I->rs, w, h, black);
     if (!im)
-        fail3(I, RS_ERR);
+        bi_3d_fail(I, RS_ERR);
+    double range = hi > lo ? hi - lo : 1.0;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            float z = d->sc->depth[(size_t)(y0 + y) * d->sc->dw + x0 + x];
+            if (!isfinite(z))
+                continue;
+            double g = 255 - (255 - 48) * (view_distance(&d->rproj, z) - lo) / range;
+            uint8_t *p = rs_px(im, x, y);
+            p[0] = p[1] = p[2] = (uint8_t)(g < 48 ? 48 : g > 255 ? 255 : floor(g + 0.5));
+        }
+    *ox = x0, *oy = y0;
     return im;
 }
 
 static Value bi_depth_image(Interp *I, BiArgs *a)
 {
     (void)a;
-    return bi_image_from_rgba(I, depth_rgba(I));
+    int x, y;
+    return bi_image_from_rgba(I, depth_rgba(I, &x, &y));
 }
 
-/* show("depth"): the depth image drawn over the current layer (called by
- * the image domain's show(), which also shows hidden layers). */
+/* show("depth"): the depth image drawn over the current layer where the
+ * last render drew (called by the image domain's show(), which also shows
+ * hidden layers). */
 Value bi_3d_show_depth(Interp *I, BiArgs *a)
 {
     (void)a;
     RsCanvas cv;
     interp_canvas(I, &cv);
-    RsImage *im = depth_rgba(I);
+    int ox, oy;
+    RsImage *im = depth_rgba(I, &ox, &oy);
     int rc = RS_OK;
     for (int y = 0; y < im->h && rc == RS_OK; y++) {
         const uint8_t *row = im->px + (size_t)y * im->stride;
         for (int x = 0; x < im->w; x++) {
             RsPaint p = rs_paint_rgba(row + 4 * x, RS_OP_COPY);
-            rs_plot(&cv, x, y, &p);
+            rs_plot(&cv, ox + x, oy + y, &p);
         }
         rc = rs_tick(&I->rs, (uint64_t)im->w);
     }
     rs_image_free(&I->rs, im);
     if (rc != RS_OK)
-        fail3(I, rc);
+        bi_3d_fail(I, rc);
     return val_nil();
 }
 
@@ -932,8 +1054,10 @@ const Builtin bi_3d_table[] = {
      "\"flat\" (Lambert, light at the eye, plus ambient; the default) or \"none\" (exact fill "
      "colours)."},
     /* camera */
-    {"camera", bi_camera, "eye:point3?, at:point3?, up:point3?",
-     "Place the camera at eye, looking towards at (default the origin), with up (default +y)."},
+    {"camera", bi_camera, "eye:point3?, at:point3?, up:point3?, fit:bool=false",
+     "Place the camera at eye, looking towards at (default the origin), with up (default +y); "
+     "fit: true looks at the centre of the solids added so far, from eye's direction, close "
+     "enough that they fill the view."},
     {"perspective", bi_perspective, "fov:num=45, near:num=0.1, far:num=100",
      "Perspective projection; fov is the vertical angle in degrees (as in OpenGL)."},
     {"orthographic", bi_orthographic,
@@ -959,7 +1083,8 @@ const Builtin bi_3d_table[] = {
      "The counts of the last render: {method, faces_in, faces_culled, pixels_written, "
      "depth_tests, spans, ...}."},
     {"depth_image", bi_depth_image, "",
-     "The last render's depth buffer as a gray image (white nearest, black empty)."},
+     "The last render's depth buffer over its viewport as a gray image: white nearest, gray 48 "
+     "farthest (linear in the distance from the eye), black where nothing was drawn."},
     {NULL, NULL, NULL, NULL},
 };
 
