@@ -1070,7 +1070,7 @@ const Builtin bi_3d_table[] = {
      "kind:str=\"cavalier\", angle:num=45, factor:num?, height:num?, near:num=-100, "
      "far:num=100",
      "Oblique projection from the front: \"cavalier\" (depth at full length) or \"cabinet\" "
-     "(half), receding at angle degrees."},
+     "(half), receding at angle degrees counter-clockwise from +x."},
     {"viewport", bi_viewport, "x:int?, y:int?, w:int?, h:int?",
      "Render into the canvas rectangle x, y, w, h (viewport(): the whole canvas)."},
     /* rendering */

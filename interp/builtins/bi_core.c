@@ -510,10 +510,12 @@ const Builtin bi_core_table[] = {
     {"sin", bi_sin, "deg:num", "Sine of an angle in degrees (exact at multiples of 30 and 45)."},
     {"cos", bi_cos, "deg:num", "Cosine of an angle in degrees."},
     {"tan", bi_tan, "deg:num", "Tangent of an angle in degrees."},
-    {"asin", bi_asin, "x:num", "Arc sine, in degrees."},
-    {"acos", bi_acos, "x:num", "Arc cosine, in degrees."},
-    {"atan", bi_atan, "x:num", "Arc tangent, in degrees."},
-    {"atan2", bi_atan2, "y:num, x:num", "Angle of the vector (x, y) in degrees, -180..180."},
+    {"asin", bi_asin, "x:num", "Arc sine, in degrees (-90..90)."},
+    {"acos", bi_acos, "x:num", "Arc cosine, in degrees (0..180)."},
+    {"atan", bi_atan, "x:num", "Arc tangent, in degrees (-90..90)."},
+    {"atan2", bi_atan2, "y:num, x:num",
+     "Angle of the vector (x, y) in degrees, -180..180, from +x towards +y: clockwise on the "
+     "y-down screen, as rotate() turns."},
     {"sqrt", bi_sqrt, "x:num", "Square root."},
     {"abs", bi_abs, "x:num", "Absolute value."},
     {"floor", bi_floor, "x:num", "Largest integer <= x."},
@@ -559,7 +561,9 @@ const Builtin bi_core_table[] = {
      "copy(list): a shallow copy of a list; copy(\"layer\"): paste that layer's pixels into the current layer."},
     {"rgb", bi_rgb, "r:num, g:num, b:num, a:num?", "A colour from 0..255 channels."},
     {"rgba", bi_rgb, "r:num, g:num, b:num, a:num", "A colour with alpha, all channels 0..255."},
-    {"hsv", bi_hsv, "h:num, s:num, v:num, a:num?", "A colour from hue (degrees), saturation and value (0..1)."},
+    {"hsv", bi_hsv, "h:num, s:num, v:num, a:num?",
+     "A colour from hue (degrees on the colour wheel: 0 red, 120 green, 240 blue), saturation and "
+     "value (0..1)."},
     {NULL, NULL, NULL, NULL},
 };
 

@@ -979,8 +979,8 @@ const Builtin bi_draw_table[] = {
      "An elliptical arc from start to end degrees, counter-clockwise from 3 o'clock (BGI's six "
      "arguments; ellipse(x, y, 0, 360, rx, ry) is the whole ellipse)."},
     {"fillellipse", bi_fillellipse, "x:int, y:int, rx:int, ry:int", "A filled, outlined ellipse."},
-    {"pieslice", bi_pieslice, "x:int, y:int, start:int, end:int, r:int", "A filled, outlined circular sector."},
-    {"sector", bi_sector, "x:int, y:int, start:int, end:int, rx:int, ry:int", "A filled, outlined elliptical sector."},
+    {"pieslice", bi_pieslice, "x:int, y:int, start:int, end:int, r:int", "A filled, outlined circular sector, start to end degrees counter-clockwise from 3 o'clock."},
+    {"sector", bi_sector, "x:int, y:int, start:int, end:int, rx:int, ry:int", "A filled, outlined elliptical sector, degrees counter-clockwise from 3 o'clock."},
     {"drawpoly", bi_drawpoly, "n:int|list, points:list?",
      "drawpoly(n, [x1, y1, ...]) as in C (not closed), or drawpoly(points)."},
     {"fillpoly", bi_fillpoly, "n:int|list, points:list?", "A filled polygon, closed automatically, outlined."},
@@ -1012,7 +1012,8 @@ const Builtin bi_draw_table[] = {
     {"sutherland_hodgman", bi_sutherland_hodgman, "points:list, xmin:num, ymin:num, xmax:num, ymax:num",
      "Clip a polygon to a window (Sutherland-Hodgman): the clipped points."},
     {"settextstyle", bi_settextstyle, "font:int, direction:int, charsize:int",
-     "Font (DEFAULT_FONT 8x8, TRIPLEX_FONT ...), HORIZ_DIR or VERT_DIR, size 1..10 (0: user size)."},
+     "Font (DEFAULT_FONT 8x8, TRIPLEX_FONT ...), HORIZ_DIR or VERT_DIR (turned 90 degrees "
+     "counter-clockwise, reading upwards), size 1..10 (0: user size)."},
     {"settextjustify", bi_settextjustify, "horiz:int, vert:int", "Text justification around the point."},
     {"setusercharsize", bi_setusercharsize, "mx:int, dx:int, my:int, dy:int", "Character size mx/dx by my/dy (charsize 0)."},
     {"gettextsettings", bi_gettextsettings, "", "The text settings {font, direction, charsize, horiz, vert}."},

@@ -455,11 +455,14 @@ const Builtin bi_xform_table[] = {
      "Scale: scale(k) uniformly (2D and 3D), scale(sx, sy) in 2D, scale(sx, sy, sz) in 3D; "
      "around: the fixed point."},
     {"rotate", bi_rotate, "deg:num, around:point|point3?, axis:point3?",
-     "2D rotation by deg about the origin or around: a pivot (clockwise on the y-down screen); "
-     "with axis: a 3D rotation about that axis."},
-    {"rotate_x", bi_rotate_x, "deg:num, around:point3?", "3D rotation about the x axis."},
-    {"rotate_y", bi_rotate_y, "deg:num, around:point3?", "3D rotation about the y axis."},
-    {"rotate_z", bi_rotate_z, "deg:num, around:point3?", "3D rotation about the z axis."},
+     "2D rotation by deg about the origin or around: a pivot (clockwise on the y-down screen: +x "
+     "turns towards +y); with axis: a 3D rotation about that axis (right-hand rule)."},
+    {"rotate_x", bi_rotate_x, "deg:num, around:point3?", "3D rotation about the x axis: counter-clockwise seen from +x (right-hand rule; +y turns "
+     "towards +z)."},
+    {"rotate_y", bi_rotate_y, "deg:num, around:point3?", "3D rotation about the y axis: counter-clockwise seen from +y (right-hand rule; +z turns "
+     "towards +x)."},
+    {"rotate_z", bi_rotate_z, "deg:num, around:point3?", "3D rotation about the z axis: counter-clockwise seen from +z (right-hand rule; +x turns "
+     "towards +y)."},
     {"reflect", bi_reflect, "a:str|point?, b:point?, axis:str?, plane:str?",
      "Reflection about an axis (\"x\", \"y\", \"origin\", \"y=x\", \"y=-x\"), the line "
      "through two points, or (3D) a plane \"xy\", \"yz\", \"zx\"."},

@@ -522,7 +522,7 @@ const Builtin bi_anim_table[] = {
     {"place", bi_anim_place,
      "clip:any, at:point?, rotate:num?, scale:num|point?, start:int?, speed:num=1, time:num?",
      "Draw a clip at its own local time (the timeline's frame minus start, times speed; or "
-     "time: 0..1), moved, rotated and scaled."},
+     "time: 0..1), moved, rotated (degrees, clockwise on screen as rotate()) and scaled."},
     {"save_frames", bi_anim_save_frames, "dir:str, stem:str=\"frame\", digits:int=4",
      "Write the animation as PNGs dir/frame_0000.png, ... (dir is created)."},
     {"contact_sheet", bi_anim_contact_sheet,

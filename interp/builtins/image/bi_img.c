@@ -1653,7 +1653,7 @@ const Builtin bi_img_table[] = {
     {"gaussian_blur", img_bi_gaussian_blur, "radius:num, edge:str=\"clamp\"",
      "Gaussian blur; radius is the standard deviation in pixels."},
     {"motion_blur", img_bi_motion_blur, "distance:num, angle:num=0, edge:str=\"clamp\"",
-     "Blur along a line of distance pixels at angle degrees (counter-clockwise)."},
+     "Blur along a line of distance pixels at angle degrees, counter-clockwise on screen from +x."},
     {"sharpen", img_bi_sharpen, "amount:num=1, edge:str=\"clamp\"",
      "Sharpen with [0 -a 0; -a 1+4a -a; 0 -a 0]."},
     {"unsharp_mask", img_bi_unsharp_mask,
@@ -1677,14 +1677,16 @@ const Builtin bi_img_table[] = {
      "Darken towards the corners (radius, softness as fractions of the half diagonal)."},
     {"solarize", img_bi_solarize, "threshold:int=128", "Invert every channel above threshold."},
     {"halftone", img_bi_halftone, "cell:num=8, angle:num=45, color:bool=false",
-     "Halftone dot screen (color: true, C, M, Y screens)."},
+     "Halftone dot screen turned by angle degrees, clockwise on screen (color: true, C, M, Y "
+     "screens at angle + 15, + 75, + 0)."},
     {"wave", img_bi_wave,
      "amplitude:num=10, wavelength:num=60, phase:num=0, vertical:bool=false, edge:str=\"clamp\"",
-     "Wave distortion (columns shift; vertical: rows shift)."},
+     "Wave distortion (columns shift; vertical: rows shift); phase in degrees."},
     {"ripple", img_bi_ripple, "amplitude:num=4, wavelength:num=20, phase:num=0, "
-     "edge:str=\"clamp\"", "Concentric ripples around the centre."},
+     "edge:str=\"clamp\"", "Concentric ripples around the centre; phase in degrees."},
     {"twirl", img_bi_twirl, "angle:num=90, radius:num=1, edge:str=\"clamp\"",
-     "Twirl around the centre (radius: fraction of half the smaller side)."},
+     "Twirl around the centre by angle degrees, counter-clockwise on screen (radius: fraction of "
+     "half the smaller side)."},
     {"pinch", img_bi_pinch, "amount:num=50, radius:num=1, edge:str=\"clamp\"",
      "Pinch (amount 0..100) or bulge (-100..0)."},
     {"spherize", img_bi_spherize, "amount:num=100, radius:num=1, edge:str=\"clamp\"",
@@ -1698,7 +1700,8 @@ const Builtin bi_img_table[] = {
      "name:str?, colors:int?, dither:bool?, method:str?, threshold:int?, cell:num?, angle:num?, "
      "gray:str?, gcr:num?, inks:list?",
      "Set the colour mode (\"rgb\", \"gray\", \"indexed\", \"bitmap\", \"cmyk\", \"lab\", "
-     "\"hsb\", \"duotone\") with its options; returns the mode's name."},
+     "\"hsb\", \"duotone\") with its options (a bitmap halftone's angle: degrees, clockwise on "
+     "screen); returns the mode's name."},
     {"channels", img_bi_channels, "img:image?, space:str?, alpha:bool=false",
      "Split an image (default the composite) into channel images (space: default the mode's)."},
     {"merge", img_bi_merge, "channels:list, space:str=\"rgb\"",
