@@ -1,4 +1,4 @@
-/* bench_png_quant: the 256-colour side of issue 6's benchmark. Our
+/* bench_png_quant: the 256-colour side of the web-images benchmark. Our
  * save(..., colors: 256) — qz_quantize (median cut + k-means, no dither)
  * written by png_opt_save_colors, at the plain effort (0) and with
  * optimize: true (effort 2) — against `pngquant 256` followed by

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Issue 6's benchmark in one command, one run of each tool:
+# The web-images benchmark in one command, one run of each tool:
 #   1. lossless: our optimizer (save(..., optimize: true)) against `optipng -o7`
 #      (bench_png.c, also used by run.sh);
 #   2. 256 colours: our save(..., colors: 256) against `pngquant 256` followed

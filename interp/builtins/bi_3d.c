@@ -19,8 +19,8 @@
 #include <math.h>
 #include <string.h>
 
-/* Scene defaults when a script sets none: the camera of DESIGN.md's lab
- * example, which frames a scene of unit-size solids around the origin. */
+/* Scene defaults when a script sets none: a camera that frames a scene of
+ * unit-size solids around the origin, showing three faces of each. */
 static const M3Vec3 default_eye = {4, 3, 6};
 #define DEFAULT_FOV 45.0
 #define DEFAULT_NEAR 0.1

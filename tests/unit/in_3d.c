@@ -34,9 +34,7 @@ static int run(const char *src, const Limits *lim, Interp **out)
 }
 
 /* A 3D script that touches every kind of allocation the domain makes,
- * except records (stats(), mesh_info()): val_record (interp/value.c) leaks
- * its Record when wrapping it fails, a bug reported to the lead; add
- * "print(mesh_info(m))\n" and "print(stats())\n" here once it is fixed. */
+ * records (stats(), mesh_info()) and the 3D lines included. */
 static const char *const oom_src =
     "canvas(48, 36)\n"
     "camera(eye: (4, 3, 6)); perspective(fov: 45)\n"
@@ -51,7 +49,11 @@ static const char *const oom_src =
     "render(hsr: \"backface+painter\", keep: true)\n"
     "render(hsr: \"bsp\")\n"
     "let d = depth_image()\n"
-    "show(\"depth\")\n";
+    "show(\"depth\")\n"
+    "print(mesh_info(m))\n"
+    "print(stats())\n"
+    "axes(2); line3d((0, 0, 0), (1, 1, 1)); point3d((1, 0, 0))\n"
+    "print(project((1, 2, 3)))\n";
 
 /* Fail allocation N for every N until the script succeeds: each failure is
  * a clean "out of memory" error (ASan reports any leak). */

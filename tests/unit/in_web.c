@@ -296,12 +296,10 @@ static void test_oom(void)
              "print(fit(i, 5, 5, mode: \"cover\"), trim(i), color_count(q[1]))\n"
              "save(\"in_web_oom.png\", colors: 4)\nsave(\"in_web_oom2.png\", optimize: true)\n",
              20);
-    /* webpage() and identify() are left out: the records they return come
-     * from val_record (value.c), which leaks its block when wrapping it in a
-     * native fails (reported to the lead with the fix). */
     oom_loop("canvas(12, 10)\nsetcolor(WHITE); circle(6, 5, 4)\n"
              "canvas_size(16, 12)\nimage_size(8, 6)\ncrop_canvas(1, 1, 5, 4)\ntrim_canvas()\n"
-             "save_image(getimage(0, 0, 4, 3), \"in_web_oom3.png\", max_kb: 1)\n",
+             "save_image(getimage(0, 0, 4, 3), \"in_web_oom3.png\", max_kb: 1)\n"
+             "print(identify(\"in_web_oom3.png\"))\n",
              20);
 }
 

@@ -764,7 +764,7 @@ static const char *house_path(char *buf, size_t n)
     return buf;
 }
 
-/* Lab 4: cube, cone and cylinder with 3D transforms (DESIGN.md's example). */
+/* Lab 4: cube, cone and cylinder with 3D transforms (the labs 4-9 sketch of docs/design.md). */
 static void lab_solids(Rig *r)
 {
     m3_scene_camera(&r->ctx, r->sc, m3_vec3(4, 3, 6), m3_vec3(0, 0, 0), m3_vec3(0, 1, 0));

@@ -195,10 +195,10 @@ IMG_BUILTIN(img_bi_rgb_to_hsl)
 IMG_BUILTIN(img_bi_hsl_to_rgb)
 #undef IMG_BUILTIN
 
-/* {====== For the lead: hooks other domains may call ======}
- * copy("photo") and invert() with no argument are image operations in
- * DESIGN.md, but core's copy(list) and the transforms' invert(m) were
- * registered first. These do the image side with the caller's BiArgs:
+/* {====== Hooks other domains call ======}
+ * copy("photo") and invert() with no argument are image operations, but
+ * the names belong to core's copy(list) and the transforms' invert(m),
+ * which hand these calls over. These do the image side with the caller's BiArgs:
  * bi_img_copy reads the layer name from argument 0 (a string); bi_img_invert
  * uses no argument. */
 Value bi_img_copy(Interp *I, BiArgs *a);
