@@ -122,7 +122,46 @@ static void walk(Interp *I, const Ast *n, bool top)
             walk(I, n->items[i], false);
 }
 
+/* Is there a use of name (not its definition) anywhere under n? */
+static bool mentions(const Ast *n, const char *name)
+{
+    if (!n)
+        return false;
+    if (n->kind == AST_IDENT && strcmp(n->str, name) == 0)
+        return true;
+    if (n->kind == AST_STR)
+        return false;
+    if (mentions(n->a, name) || mentions(n->b, name) || mentions(n->c, name) ||
+        mentions(n->d, name))
+        return true;
+    for (int i = 0; i < n->nitems; i++)
+        if (mentions(n->items[i], name))
+            return true;
+    return false;
+}
+
+/* p5.js and Processing call setup() and draw() by themselves; a script
+ * runs top to bottom, so functions of those names that nothing calls are
+ * a sketch that draws nothing. */
+static void warn_p5_entry_points(Interp *I, const Ast *root)
+{
+    static const char *const names[] = {"setup", "draw"};
+    static const char *const how[] = {"call setup() before the drawing",
+                                      "call draw(), or write frames(n) { draw() } for an "
+                                      "animation of n frames"};
+    for (int i = 0; i < root->nitems; i++) {
+        const Ast *f = root->items[i];
+        for (int k = 0; k < 2 && f->kind == AST_FN; k++)
+            if (strcmp(f->str, names[k]) == 0 && !mentions(root, names[k]))
+                diag_warning(stderr, I->cur_src, f->loc,
+                             "%s() is defined but never called: a script runs from top to "
+                             "bottom, and nothing calls %s() for you as in p5.js; %s",
+                             names[k], names[k], how[k]);
+    }
+}
+
 void lint_chunk(Interp *I, const Ast *root)
 {
     walk(I, root, true);
+    warn_p5_entry_points(I, root);
 }

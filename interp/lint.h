@@ -8,7 +8,8 @@
  *     of a builtin whose value is all it does, such as sin(30), resize(img)
  *     or load("a.png"));
  *   - a transform statement (translate(...), rotate(...)) as the last
- *     statement of a block, where it lasts until the block's end, at once.
+ *     statement of a block, where it lasts until the block's end, at once;
+ *   - p5.js's setup() or draw() defined and never called.
  * Not for the REPL, which prints the value of a bare expression.
  */
 #include "interp.h"
