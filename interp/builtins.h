@@ -86,6 +86,10 @@ void bi_io_mark(Interp *I);
 /* show("depth") of the image domain's show() draws the depth buffer (bi_3d.c). */
 Value bi_3d_show_depth(Interp *I, BiArgs *a);
 
+/* At the end of a script: warn when solids were added that no render()
+ * drew, since they would be thrown away without a word (bi_3d.c). */
+void bi_3d_warn_unrendered(Interp *I);
+
 /* save(path, ...) dispatches on the extension to these (bi_io.c, bi_anim.c):
  * a is save()'s arguments (see its signature in bi_canvas.c), full the path
  * already resolved against the output directory. They raise on error. */

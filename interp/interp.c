@@ -504,8 +504,11 @@ static void run_protected(Interp *I, void *ud)
     if (!ra->repl)
         lint_chunk(I, ra->root);
     ev_prepare(ra->root);
-    if (ra->run)
+    if (ra->run) {
         ev_run_chunk(I, ra->root, ra->repl);
+        if (!ra->repl)
+            bi_3d_warn_unrendered(I);
+    }
 }
 
 static int run_chunk(Interp *I, const char *name, const char *src, size_t len, bool repl,

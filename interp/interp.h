@@ -174,6 +174,7 @@ struct Interp {
     struct BiIO *io;       /* bi_io.c: web page and optimization state */
     /* habits from C and Processing */
     int kbhits;            /* kbhit() calls so far (bi_draw.c), counted up to 101 */
+    bool delay_warned;     /* delay() outside a timeline has been warned about */
     struct EvXfScope *xf_scope; /* eval.c: the block that ends the transform statements run in it */
 };
 

@@ -15,6 +15,7 @@
  * holding one reference each. */
 #include "bi_3d.h"
 #include "bi_image.h"
+#include "diag.h"
 
 #include <math.h>
 #include <string.h>
@@ -263,6 +264,9 @@ static Value add_solid(Interp *I, BiArgs *a, M3Mesh *m, int ci, const M3Mat4 *mo
     m3_mesh_free(&I->rs, m);
     if (rc != RS_OK)
         bi_3d_fail(I, rc);
+    d->unrendered++;
+    d->last_add = I->cur_call;
+    d->last_src = I->cur_src;
     return val_nil();
 }
 
@@ -876,6 +880,7 @@ static Value bi_render(Interp *I, BiArgs *a)
         bi_3d_fail(I, rc);
     }
     d->rendered = true;
+    d->unrendered = 0;
     snprintf(d->method, sizeof d->method, "%s", name);
     bi_3d_viewport(I, d->sc, &d->rx, &d->ry, &d->rw, &d->rh);
     d->rproj = d->sc->proj;
@@ -884,9 +889,22 @@ static Value bi_render(Interp *I, BiArgs *a)
     return val_nil();
 }
 
+void bi_3d_warn_unrendered(Interp *I)
+{
+    Bi3D *d = I->d3;
+    if (!d || d->unrendered == 0 || !d->last_add || !d->last_src)
+        return;
+    diag_warning(stderr, d->last_src, d->last_add->loc,
+                 "%d solid%s added and never drawn: solids wait in the scene until render() "
+                 "draws them (call render() after adding them)",
+                 d->unrendered, d->unrendered == 1 ? " was" : "s were");
+    d->unrendered = 0;
+}
+
 static Value bi_clear_scene(Interp *I, BiArgs *a)
 {
     (void)a;
+    bi_3d_state(I)->unrendered = 0;
     m3_scene_clear(&I->rs, bi_3d_state(I)->sc);
     return val_nil();
 }

@@ -18,6 +18,9 @@ typedef struct Bi3D {
     char method[40];   /* method name of the last render, as given */
     int rx, ry, rw, rh;  /* the last render's viewport in canvas pixels */
     M3Projection rproj;  /* the last render's projection (to read its depth buffer) */
+    int unrendered;      /* solids added since the last render */
+    const Ast *last_add; /* the call that added the last of them, and its source */
+    const struct Source *last_src;
 } Bi3D;
 
 /* The domain state, created with the default camera on first use. */

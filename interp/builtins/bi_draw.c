@@ -2,8 +2,10 @@
  * arguments, the course's raster algorithms by name, and a few shapes
  * beyond BGI (polygon, star). The semantics live in runtime/bgi/bgi*.c; this
  * file converts values and raises errors. */
+#include "builtins/anim/bi_anim.h"
 #include "bi_image.h"
 #include "builtins.h"
+#include "diag.h"
 #include "raster2d/d2.h"
 #include "eval.h"
 
@@ -148,6 +150,23 @@ static Value bi_getch(Interp *I, BiArgs *a)
     (void)I;
     (void)a;
     return val_num(27);
+}
+
+/* delay() waits for nothing: a script makes pictures, not a live screen.
+ * Outside a timeline the C animation loop (draw, delay, clear) would make
+ * one still picture without a word, so the first such call says how to
+ * animate. */
+static Value bi_delay(Interp *I, BiArgs *a)
+{
+    (void)a;
+    if (!I->delay_warned && !(I->anim && I->anim->running) && I->cur_call) {
+        I->delay_warned = true;
+        diag_warning(stderr, I->cur_src, I->cur_call->loc,
+                     "delay() waits for nothing: a script draws one picture, and a loop of "
+                     "drawing and delay() shows only its end; for an animation write "
+                     "frames(n) { ... } (frame counts the frames, t runs from 0 to 1)");
+    }
+    return val_nil();
 }
 
 static Value bi_kbhit(Interp *I, BiArgs *a)
@@ -920,7 +939,9 @@ const Builtin bi_draw_table[] = {
     {"grapherrormsg", bi_grapherrormsg, "code:int", "The message for a BGI error code."},
     {"graphdefaults", bi_graphdefaults, "", "Reset colour, fill, line, text, viewport and palette to BGI defaults."},
     {"getmaxcolor", bi_getmaxcolor, "", "The largest colour number (15)."},
-    {"delay", bi_nothing, "ms:num?", "Accepted for compatibility; does nothing (frames control timing)."},
+    {"delay", bi_delay, "ms:num?",
+     "Waits for nothing (timelines control timing); outside frames(n) { } it warns once that a "
+     "drawing loop with delay() is not an animation."},
     {"getch", bi_getch, "", "Returns 27 (Esc) at once: nothing can be typed into a script."},
     {"kbhit", bi_kbhit, "", "0 for its first 100 calls, then 1, so `while (!kbhit()) { ... }` ends."},
     {"cleardevice", bi_cleardevice, "", "Clear the whole screen to the background colour; CP to (0, 0)."},
