@@ -27,9 +27,14 @@ void parse_lex_error(ParseCtx *ctx, const YYLTYPE *loc, const char *msg, int inc
 
 void parse_bad_char(ParseCtx *ctx, const YYLTYPE *loc, int c)
 {
-    char msg[64];
+    char msg[120];
     unsigned char u = (unsigned char)c;
-    if (u >= 0x20 && u < 0x7f)
+    if (u == '^' || u == '|' || u == '~')
+        snprintf(msg, sizeof msg, "unexpected character '%c' (%s)", u,
+                 u == '^' ? "a power is x ** y; there are no bit operators" :
+                 u == '|' ? "'or' is || or the word or; there are no bit operators" :
+                            "'not' is ! or the word not; there are no bit operators");
+    else if (u >= 0x20 && u < 0x7f)
         snprintf(msg, sizeof msg, "unexpected character '%c'", u);
     else
         snprintf(msg, sizeof msg, "unexpected byte 0x%02x", u);

@@ -5,6 +5,7 @@
 #include "diag.h"
 #include "resolve.h"
 
+#include <math.h>
 #include <string.h>
 
 /* Builtins whose value is all they do. A call of one written as a
@@ -90,6 +91,61 @@ static void warn_last_xform(Interp *I, const Ast *e)
                      "it where you draw)", b->name);
 }
 
+/* The source text where loc starts. */
+static const char *text_at(const Source *src, SrcLoc loc)
+{
+    const char *p = src->text, *end = src->text + src->len;
+    for (int line = 1; line < loc.first_line && p < end; p++)
+        if (*p == '\n')
+            line++;
+    return p + loc.first_column - 1 <= end ? p + loc.first_column - 1 : end;
+}
+
+/* Does the declaration start with one of C's integer type names? */
+static bool c_integer_decl(const Source *src, const Ast *let)
+{
+    static const char *const names[] = {"int", "long", "short", "unsigned", "char", NULL};
+    const char *t = text_at(src, let->loc);
+    for (int i = 0; names[i]; i++) {
+        size_t n = strlen(names[i]);
+        if (strncmp(t, names[i], n) == 0 && (t[n] == ' ' || t[n] == '\t'))
+            return true;
+    }
+    return false;
+}
+
+/* The first division in an expression, or NULL. */
+static const Ast *division(const Ast *e)
+{
+    if (!e || e->kind == AST_STR || e->kind == AST_CALL)
+        return NULL; /* int(a / b), floor(a / b): already chosen */
+    if (e->kind == AST_BINARY && e->op == '/') {
+        bool exact = e->a->kind == AST_NUM && e->b->kind == AST_NUM && e->b->num != 0 &&
+                     e->a->num / e->b->num == floor(e->a->num / e->b->num);
+        if (!exact) /* 640 / 2 is the same in C */
+            return e;
+    }
+    const Ast *d = division(e->a);
+    return d ? d : division(e->b);
+}
+
+/* int x = a / b: C divides integers and keeps a whole number; here / is
+ * exact and int declares like let, so the value silently keeps its
+ * fraction. */
+static void warn_int_division(Interp *I, const Ast *let)
+{
+    if (!c_integer_decl(I->cur_src, let))
+        return;
+    for (int k = -1; k < let->nitems; k++) {
+        const Ast *d = k < 0 ? let : let->items[k];
+        const Ast *div = division(d->a);
+        if (div)
+            diag_warning(stderr, I->cur_src, div->loc,
+                         "'/' divides exactly here, and a variable declared int keeps the "
+                         "fraction (7 / 2 is 3.5); C's integer division is int(a / b)");
+    }
+}
+
 static void walk(Interp *I, const Ast *n, bool top);
 
 static void walk_block(Interp *I, const Ast *block, bool top)
@@ -101,6 +157,8 @@ static void walk_block(Interp *I, const Ast *block, bool top)
             if (!top && i == block->nitems - 1)
                 warn_last_xform(I, s->a);
         }
+        if (s->kind == AST_LET)
+            warn_int_division(I, s);
         walk(I, s, false);
     }
 }

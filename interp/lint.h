@@ -9,7 +9,9 @@
  *     or load("a.png"));
  *   - a transform statement (translate(...), rotate(...)) as the last
  *     statement of a block, where it lasts until the block's end, at once;
- *   - p5.js's setup() or draw() defined and never called.
+ *   - p5.js's setup() or draw() defined and never called;
+ *   - a division in the initial value of a variable declared with C's int
+ *     (C would drop the fraction; here the variable keeps it).
  * Not for the REPL, which prints the value of a bare expression.
  */
 #include "interp.h"
