@@ -146,8 +146,7 @@ static bool point3_of(Value v, M3Vec3 *p)
     return true;
 }
 
-/* Argument i (a point3 in the signature) with finite coordinates. */
-static M3Vec3 point_arg(Interp *I, BiArgs *a, int i)
+M3Vec3 bi_3d_point(Interp *I, BiArgs *a, int i)
 {
     M3Vec3 p;
     if (!point3_of(a->v[i], &p)) {
@@ -684,8 +683,8 @@ static void camera_fit(Interp *I, Bi3D *d, M3Vec3 *eye, M3Vec3 *at)
 static Value bi_camera(Interp *I, BiArgs *a)
 {
     Bi3D *d = bi_3d_state(I);
-    M3Vec3 eye = a->given[0] ? point_arg(I, a, 0) : d->sc->cam.eye;
-    M3Vec3 at = a->given[1] ? point_arg(I, a, 1) : d->sc->cam.at;
+    M3Vec3 eye = a->given[0] ? bi_3d_point(I, a, 0) : d->sc->cam.eye;
+    M3Vec3 at = a->given[1] ? bi_3d_point(I, a, 1) : d->sc->cam.at;
     if (bi_bool(a, 3)) {
         if (a->given[1])
             bi_arg_error(I, a, 1, "fit: true chooses where the camera looks (the centre of the "
@@ -696,7 +695,7 @@ static Value bi_camera(Interp *I, BiArgs *a)
     }
     M3Vec3 up = m3_vec3(0, 1, 0);
     if (a->given[2]) {
-        up = point_arg(I, a, 2);
+        up = bi_3d_point(I, a, 2);
     } else {
         M3Vec3 f = m3_sub(at, eye);
         if (f.x == 0 && f.z == 0)

@@ -32,6 +32,9 @@ _Noreturn void bi_3d_fail(Interp *I, int rc);
 /* The current viewport in canvas pixels (the whole canvas when none). */
 void bi_3d_viewport(Interp *I, const M3Scene *sc, int *x, int *y, int *w, int *h);
 
+/* Argument i (a point3 in the signature) with finite coordinates. */
+M3Vec3 bi_3d_point(Interp *I, BiArgs *a, int i);
+
 /* The current 3D model transform, checked (finite; no 2D transform in effect). */
 M3Mat4 bi_3d_model(Interp *I);
 

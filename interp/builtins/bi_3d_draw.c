@@ -135,22 +135,11 @@ static RsPaint paint_of(Interp *I, BgiColor c)
     return bgi_paint(interp_doc(I), c, RS_OP_COPY);
 }
 
-/* Argument i as a 3D point with finite coordinates. */
-static M3Vec3 point_arg(Interp *I, BiArgs *a, int i)
-{
-    Value v = a->v[i];
-    const Value *it = val_is(v, OBJ_TUPLE) ? AS_TUPLE(v)->items : AS_LIST(v)->items;
-    M3Vec3 p = m3_vec3(it[0].as.num, it[1].as.num, it[2].as.num);
-    if (!m3_vec3_finite(p))
-        bi_arg_error(I, a, i, "coordinates must be finite");
-    return p;
-}
-
 /* {====== Builtins ======} */
 
 static Value bi_line3d(Interp *I, BiArgs *a)
 {
-    M3Vec3 p = point_arg(I, a, 0), q = point_arg(I, a, 1);
+    M3Vec3 p = bi_3d_point(I, a, 0), q = bi_3d_point(I, a, 1);
     View3 v;
     view_setup(I, &v, bi_bool(a, 2));
     RsCanvas cv;
@@ -162,7 +151,7 @@ static Value bi_line3d(Interp *I, BiArgs *a)
 
 static Value bi_point3d(Interp *I, BiArgs *a)
 {
-    M3Vec3 p = point_arg(I, a, 0);
+    M3Vec3 p = bi_3d_point(I, a, 0);
     int size = bi_int(I, a, 1);
     if (size < 1 || size > 64)
         bi_arg_error(I, a, 1, "size must be 1..64 pixels, got %d", size);
@@ -224,7 +213,7 @@ static Value bi_axes(Interp *I, BiArgs *a)
 
 static Value bi_project(Interp *I, BiArgs *a)
 {
-    M3Vec3 p = point_arg(I, a, 0);
+    M3Vec3 p = bi_3d_point(I, a, 0);
     View3 v;
     view_setup(I, &v, false);
     M3Vec4 c = clip_of(&v, p);
