@@ -1107,11 +1107,12 @@ static int x_expr_xf(Interp *I, const Ast *n)
     return p;
 }
 
-static int block_items(Interp *I, const Ast *block);
+static inline int block_items(Interp *I, const Ast *block);
 
 static int x_block_xf(Interp *I, const Ast *n)
 {
-    EvXfScope sc = {.saved = false};
+    EvXfScope sc; /* filled only when a transform statement runs */
+    sc.saved = false;
     EvXfScope *outer = I->xf_scope;
     I->xf_scope = &sc;
     int st = block_items(I, n);
@@ -1275,7 +1276,7 @@ int ev_exec_block(Interp *I, const Ast *block)
     return block_items(I, block);
 }
 
-static int block_items(Interp *I, const Ast *block)
+static inline int block_items(Interp *I, const Ast *block)
 {
     for (int i = 0; i < block->nitems; i++) {
         const Ast *s = block->items[i];
