@@ -525,6 +525,10 @@ static void check_type(Interp *I, BiArgs *a, int i, const BiParam *p)
         bi_color_number_hint(hint, sizeof hint, v->as.num);
         bi_arg_error(I, a, i, "%s", hint);
     }
+    if ((p->types & T_COLOR) && v->type == VAL_NIL)
+        bi_arg_error(I, a, i, "color expected, got nil (color(c) sets the drawing colour and "
+                              "returns nothing; a colour value is rgb(r, g, b), gray(v), #rrggbb "
+                              "or a name)");
     if ((p->types & T_COLOR) && val_is(*v, OBJ_STR)) {
         Color c;
         if (bi_color_name(I, AS_STR(*v)->chars, &c)) {
