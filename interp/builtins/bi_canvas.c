@@ -1,9 +1,11 @@
 /* bi_canvas: the canvas, pixels, colour state and saving. */
 #include "bi_image.h"
 #include "builtins.h"
+#include "builtins/image/bi_img.h"
 #include "eval.h"
 #include "codec/png_io.h"
 #include "codec/png_opt.h"
+#include "image/select.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -148,9 +150,31 @@ static Value bi_canvas(Interp *I, BiArgs *a)
     return val_nil();
 }
 
-/* Fill the current layer with c, replacing what is there (also alpha). */
+/* Inside a selection: img becomes rgba where selected (an ImgOpFn). */
+static int fill_selected(RsCtx *ctx, RsImage *img, const RsImage *sel, const void *ud)
+{
+    RsImage *before = rs_image_clone(ctx, img);
+    if (!before)
+        return RS_ERR;
+    for (int y = 0; y < img->h; y++)
+        for (int x = 0; x < img->w; x++)
+            memcpy(rs_px(img, x, y), ud, 4);
+    int rc = img_apply_masked(img, before, sel);
+    rs_image_free(ctx, before);
+    return rc;
+}
+
+/* Fill the current layer with c, replacing what is there (also alpha);
+ * with a selection only the selected pixels (Photoshop's Edit > Fill). */
 static void fill_layer(Interp *I, Color c)
 {
+    if (img_selection(I)) {
+        uint8_t rgba[4];
+        img_color_rgb(I, c, rgba);
+        rgba[3] = c.a;
+        img_run(I, fill_selected, rgba);
+        return;
+    }
     ImgDoc *d = interp_doc(I);
     RsPaint p = bgi_paint(d, bi_to_bgi(c), RS_OP_COPY);
     if (p.op == RS_OP_OVER)
@@ -254,8 +278,11 @@ const Builtin bi_canvas_table[] = {
      "Start a new black canvas of w x h pixels (the default canvas is 640x480)."},
     {"background", bi_background, "c:color|num, g:num?, b:num?, a:num?",
      "Fill the current layer with a colour: background(BLUE), background(0, 0, 80) (red, green, "
-     "blue 0..255, as in p5.js), background(TRANSPARENT) (the same as clear())."},
-    {"clear", bi_clear, "", "Clear the current layer to transparent (p5.js's clear())."},
+     "blue 0..255, as in p5.js), background(TRANSPARENT) (the same as clear()); with a "
+     "selection, only the selected pixels."},
+    {"clear", bi_clear, "",
+     "Clear the current layer to transparent (p5.js's clear()); with a selection, only the "
+     "selected pixels."},
     {"canvas_hash", bi_canvas_hash, "",
      "A 64-bit FNV-1a hash of the canvas pixels as 16 hex digits (golden values in tests)."},
     {"getmaxx", bi_getmaxx, "", "The largest x coordinate (width - 1)."},
