@@ -38,8 +38,8 @@ static void view_setup(Interp *I, View3 *v, bool with_depth)
         bi_3d_fail(I, RS_ERR);
     M3Mat4 pv = m3_mul(&proj, &view);
     v->mvp = m3_mul(&pv, &model);
-    ImgDoc *doc = interp_doc(I);
-    bool same = d->sc->depth && d->sc->dw == doc->w && d->sc->dh == doc->h;
+    const ImgDoc *doc = I->doc; /* not created here: project() draws nothing */
+    bool same = doc && d->sc->depth && d->sc->dw == doc->w && d->sc->dh == doc->h;
     v->depth = with_depth && same ? d->sc->depth : NULL;
     v->dw = d->sc->dw;
 }

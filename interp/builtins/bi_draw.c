@@ -24,8 +24,9 @@ static BgiState *bgs_raw(Interp *I)
     return st;
 }
 
-/* The same for a call that draws or maps coordinates: a 3D transform in
- * effect is an error (it has no meaning on the 2D screen). */
+/* The same for a call that draws: a 3D transform in effect is an error
+ * (it has no meaning on the 2D screen). Calls that only read pixels or move
+ * the current position use bgs_raw. */
 static BgiState *bgs(Interp *I)
 {
     bi_need_2d(I);
@@ -230,13 +231,13 @@ static Value bi_getviewsettings(Interp *I, BiArgs *a)
 
 static Value bi_moveto(Interp *I, BiArgs *a)
 {
-    bgi_moveto(bgs(I), INT(0), INT(1));
+    bgi_moveto(bgs_raw(I), INT(0), INT(1));
     return val_nil();
 }
 
 static Value bi_moverel(Interp *I, BiArgs *a)
 {
-    bgi_moverel(bgs(I), INT(0), INT(1));
+    bgi_moverel(bgs_raw(I), INT(0), INT(1));
     return val_nil();
 }
 
@@ -502,7 +503,7 @@ static Value bi_putpixel(Interp *I, BiArgs *a)
 static Value bi_getpixel(Interp *I, BiArgs *a)
 {
     ImgDoc *d = interp_doc(I);
-    BgiState *st = bgs(I);
+    BgiState *st = bgs_raw(I);
     double dx, dy;
     bgi_to_device(st, INT(0), INT(1), &dx, &dy);
     dx += st->vp_left;
@@ -905,7 +906,7 @@ static Value bi_outtext(Interp *I, BiArgs *a)
 
 static Value bi_getimage(Interp *I, BiArgs *a)
 {
-    BgiImage *im = bgi_getimage(&I->rs, bgs(I), interp_doc(I), INT(0), INT(1), INT(2), INT(3));
+    BgiImage *im = bgi_getimage(&I->rs, bgs_raw(I), interp_doc(I), INT(0), INT(1), INT(2), INT(3));
     if (!im)
         interp_rs_fail(I, RS_ERR);
     return bi_image_value(I, im);
