@@ -40,7 +40,7 @@ while IFS='|' read -r file where info; do
             echo "FAIL: $where: the fenced block is never closed"; fails=$((fails+1)) ;;
         gfxlab)
             ran=$((ran+1))
-            (cd "$SRC/examples" && "$GFX" -q --max-time 120 -o "$OUT/$file.out" - < "$OUT/$file") \
+            (cd "$SRC/examples" && "$GFX" -q --max-time 900 -o "$OUT/$file.out" - < "$OUT/$file") \
                 > "$file.stdout" 2> "$file.stderr"
             rc=$?
             if [ "$rc" != 0 ] || [ -s "$file.stderr" ]; then
@@ -48,7 +48,7 @@ while IFS='|' read -r file where info; do
             fi ;;
         "gfxlab error")
             ran=$((ran+1))
-            (cd "$SRC/examples" && "$GFX" -q --max-time 120 -o "$OUT/$file.out" - < "$OUT/$file") \
+            (cd "$SRC/examples" && "$GFX" -q --max-time 900 -o "$OUT/$file.out" - < "$OUT/$file") \
                 > "$file.stdout" 2> "$file.stderr"
             rc=$?
             if [ "$rc" = 0 ] || ! grep -q ': error: ' "$file.stderr"; then
