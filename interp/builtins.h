@@ -86,6 +86,10 @@ void bi_io_mark(Interp *I);
 /* show("depth") of the image domain's show() draws the depth buffer (bi_3d.c). */
 Value bi_3d_show_depth(Interp *I, BiArgs *a);
 
+/* At the end of a script: warn when solids were added that no render()
+ * drew, since they would be thrown away without a word (bi_3d.c). */
+void bi_3d_warn_unrendered(Interp *I);
+
 /* save(path, ...) dispatches on the extension to these (bi_io.c, bi_anim.c):
  * a is save()'s arguments (see its signature in bi_canvas.c), full the path
  * already resolved against the output directory. They raise on error. */
@@ -120,12 +124,57 @@ extern const Builtin bi_draw_table[];
 extern const Builtin bi_text_table[];
 extern const Builtin bi_3d_table[];
 extern const BiConst bi_3d_consts[];
+extern const Builtin bi_3d_draw_table[];
 extern const Builtin bi_img_table[];
 extern const BiConst bi_img_consts[];
 extern const Builtin bi_io_table[];
 extern const BiConst bi_io_consts[];
 extern const Builtin bi_anim_table[];
 extern const BiConst bi_anim_consts[];
+extern const Builtin bi_color_table[];
+extern const BiConst bi_color_consts[];
+
+/* {====== Transforms in effect (bi_xform.c) ======} */
+
+/* Does builtin b make a transform (translate, rotate, ...), so that a call
+ * written as a statement applies it? */
+bool bi_makes_xform(const Builtin *b);
+
+/* Raise the error for 2D drawing under a 3D transform (solid false) or a
+ * solid under a 2D transform (solid true). */
+_Noreturn void bi_mixed_dims(Interp *I, bool solid);
+
+/* Call before 2D drawing / before adding 3D geometry: a transform of the
+ * other dimension in effect is an error, never ignored. */
+static inline void bi_need_2d(Interp *I)
+{
+    if (I->gs.xf3_at)
+        bi_mixed_dims(I, false);
+}
+static inline void bi_need_3d(Interp *I)
+{
+    if (I->gs.xf2_at)
+        bi_mixed_dims(I, true);
+}
+
+/* What an undefined name from p5.js, Processing or C is called in gfxlab
+ * ("p5's rect(x, y, w, h) is rectangle(...) here"), or NULL (bi_habits.c). */
+const char *bi_habit_hint(const char *name);
+
+/* {====== Colours (bi_color.c) ======} */
+
+/* The colour called name: a BGI or CSS name in any case ("orange",
+ * "LightGray"), or "#rrggbb" and the other hex forms. False if none. */
+bool bi_color_name(Interp *I, const char *name, Color *out);
+
+/* The message for a number x used as a colour outside the palette's 0..15,
+ * saying how to write gray(x) or rgb(x, x, x). */
+void bi_color_number_hint(char *buf, size_t cap, double x);
+
+/* The colour of a state call's arguments i..i+3 (signature "c:color|num,
+ * g:num?, b:num?, a:num?"): a colour, a palette number 0..15, or red,
+ * green, blue (and alpha) 0..255 as p5.js writes them. Raises otherwise. */
+Color bi_color_arg(Interp *I, BiArgs *a, int i);
 
 /* {====== Helpers for builtin bodies ======} */
 
