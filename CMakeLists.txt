@@ -81,6 +81,7 @@ else()
 endif()
 target_compile_definitions(gfx_runtime PRIVATE
   GFX_DEFAULT_FONT_DIR="/usr/share/fonts/truetype/dejavu")
+include(${CMAKE_SOURCE_DIR}/runtime/bgi/stroke_fonts.cmake)
 
 # ---- grammar/: scanner, parser, AST ----
 BISON_TARGET(GfxParser ${CMAKE_SOURCE_DIR}/grammar/parser.y ${CMAKE_BINARY_DIR}/parser.c
@@ -131,6 +132,22 @@ if(GFX_FUZZ)
   add_executable(fuzz_script ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_script.c)
   target_link_libraries(fuzz_script PRIVATE gfx_interp)
   target_link_options(fuzz_script PRIVATE -fsanitize=fuzzer)
+  # the runtime's loaders: one target per format, then OBJ meshes and fonts
+  foreach(fmt PNG GIF JPEG)
+    string(TOLOWER ${fmt} lower)
+    add_executable(fuzz_${lower} ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_image.c)
+    target_compile_definitions(fuzz_${lower} PRIVATE FUZZ_FORMAT=IMG_FORMAT_${fmt})
+    list(APPEND GFX_FUZZ_RT fuzz_${lower})
+  endforeach()
+  foreach(name obj font)
+    add_executable(fuzz_${name} ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_${name}.c)
+    list(APPEND GFX_FUZZ_RT fuzz_${name})
+  endforeach()
+  foreach(t ${GFX_FUZZ_RT})
+    target_compile_options(${t} PRIVATE ${GFX_WARN})
+    target_link_libraries(${t} PRIVATE gfx_runtime)
+    target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 
 # ---- tests ----
