@@ -1132,6 +1132,8 @@ static int exec_while(Interp *I, const Ast *n)
     return EV_NORMAL;
 }
 
+static int x_block1(Interp *I, const Ast *n);
+
 static int loop_numbers(Interp *I, const Ast *n, double a, double b, double s)
 {
     if (s == 0 || isnan(s))
@@ -1139,8 +1141,8 @@ static int loop_numbers(Interp *I, const Ast *n, double a, double b, double s)
     if (isnan(a) || isnan(b))
         rt_error(I, n->a, "range bounds must not be nan");
     int st = EV_NORMAL;
-    /* a body of one statement runs without its block's handler */
-    const Ast *one = n->b->kind == AST_BLOCK && n->b->nitems == 1 ? n->b->items[0] : NULL;
+    /* a body of one plain statement runs without its block's handler */
+    const Ast *one = n->b->run == (void (*)(void))x_block1 ? n->b->items[0] : NULL;
     for (double k = 0;; k++) {
         double x = a + k * s;
         if (s > 0 ? !(x < b) : !(x > b))
