@@ -619,23 +619,28 @@ static void place_args(Interp *I, const BiSpec *sp, BiArgs *a, Value *args, cons
     }
 }
 
+/* Parameter i was not passed: its default, nil if optional, else an error. */
+static void fill_missing(Interp *I, const BiSpec *sp, BiArgs *a, int i)
+{
+    const BiParam *p = &sp->params[i];
+    if (p->flags & PF_DEFAULT)
+        a->v[i] = default_value(I, p);
+    else if (p->flags & PF_OPTIONAL)
+        a->v[i] = val_nil();
+    else {
+        char want[160];
+        type_list(want, sizeof want, p->types);
+        bi_arg_error(I, a, i, "%s expected, got no value", want);
+    }
+}
+
 static void fill_and_check(Interp *I, const BiSpec *sp, BiArgs *a)
 {
     for (int i = 0; i < sp->n; i++) {
-        const BiParam *p = &sp->params[i];
-        if (a->given[i]) {
-            check_type(I, a, i, p);
-            continue;
-        }
-        if (p->flags & PF_DEFAULT)
-            a->v[i] = default_value(I, p);
-        else if (p->flags & PF_OPTIONAL)
-            a->v[i] = val_nil();
-        else {
-            char want[160];
-            type_list(want, sizeof want, p->types);
-            bi_arg_error(I, a, i, "%s expected, got no value", want);
-        }
+        if (a->given[i])
+            check_type(I, a, i, &sp->params[i]);
+        else
+            fill_missing(I, sp, a, i);
     }
 }
 
@@ -667,18 +672,8 @@ static bool place_positional(Interp *I, const BiSpec *sp, BiArgs *a, Value *args
             continue;
         check_type(I, a, i, p);
     }
-    for (int i = nargs; i < sp->n; i++) {
-        const BiParam *p = &sp->params[i];
-        if (p->flags & PF_DEFAULT)
-            a->v[i] = default_value(I, p);
-        else if (p->flags & PF_OPTIONAL)
-            a->v[i] = val_nil();
-        else {
-            char want[160];
-            type_list(want, sizeof want, p->types);
-            bi_arg_error(I, a, i, "%s expected, got no value", want);
-        }
-    }
+    for (int i = nargs; i < sp->n; i++)
+        fill_missing(I, sp, a, i);
     return true;
 }
 

@@ -25,6 +25,7 @@
 #include "codec/png_io.h"
 #include "image/resample.h"
 
+#include "../median.h"
 #include <fcntl.h>
 #include <png.h>
 #include <spawn.h>
@@ -111,18 +112,6 @@ static double anchor_once(const char *cmd, const char *base)
     if (t < 0 || tb < 0)
         return -1;
     return t - tb > 0.1 ? t - tb : 0.1;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp_double);
-    return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
 /* {====== Our side ======} */

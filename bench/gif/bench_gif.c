@@ -10,6 +10,7 @@
 #include "codec/gif_enc.h"
 #include "codec/png_io.h"
 
+#include "../median.h"
 #include <gif_lib.h>
 #include <math.h>
 #include <png.h>
@@ -218,18 +219,6 @@ static int write_unoptimized(RsCtx *ctx, const char *path, const Frames *fr)
     }
     GifFreeMapObject(map);
     return EGifCloseFile(g, &err) == GIF_OK ? 0 : -1;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp_double);
-    return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
 /* Our encoder from the PNG files (decode included), or from memory. */

@@ -13,6 +13,7 @@
 #include "codec/png_io.h"
 #include "codec/png_opt.h"
 
+#include "../median.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -85,18 +86,6 @@ static RsImage *lab_drawing(RsCtx *ctx, int aa)
 /* {====== Running both sides ======} */
 
 enum { MAX_ROUNDS = 32 };
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp_double);
-    return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
 
 typedef struct Row {
     const char *name;

@@ -13,6 +13,7 @@
 #include "codec/png_opt.h"
 #include "codec/quantize.h"
 
+#include "../median.h"
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -47,18 +48,6 @@ static double psnr_of(RsCtx *ctx, const RsImage *orig, const char *path)
     double p = back ? qz_psnr(orig, back) : -1;
     rs_image_free(ctx, back);
     return p;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp_double);
-    return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
 typedef struct Side {

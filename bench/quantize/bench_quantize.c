@@ -4,6 +4,7 @@
  * and ratios. Usage: bench_quantize OUTDIR IMAGE.png...   (see README.md) */
 #include "codec/quantize.h"
 
+#include "../median.h"
 #include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -118,21 +119,6 @@ static long optimize(const char *in, const char *out)
     char cmd[2048];
     snprintf(cmd, sizeof cmd, "rm -f '%s' && optipng -quiet -o2 -out '%s' '%s'", out, out, in);
     return run(cmd) >= 0 ? file_size(out) : -1;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-/* The median of v[0..n) (v is not changed). */
-static double median(const double *v, int n)
-{
-    double w[16];
-    memcpy(w, v, sizeof *w * (size_t)n);
-    qsort(w, (size_t)n, sizeof *w, cmp_double);
-    return n % 2 ? w[n / 2] : (w[n / 2 - 1] + w[n / 2]) / 2;
 }
 
 typedef struct Row {
