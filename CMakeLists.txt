@@ -41,6 +41,8 @@ find_package(FLEX 2.6 REQUIRED)
 find_package(Threads REQUIRED)
 find_library(EDIT_LIBRARY edit)
 find_path(EDIT_INCLUDE_DIR editline/readline.h)
+# SDL2 (Debian: libsdl2-dev) is optional: without it only --window is missing.
+find_package(SDL2 QUIET)
 
 # ---- runtime/: the graphics library (knows nothing of the language) ----
 file(GLOB_RECURSE GFX_RUNTIME_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/*.c)
@@ -70,7 +72,14 @@ target_compile_options(gfx_grammar PRIVATE ${GFX_WARN})
 # ---- interp/: values, evaluator, builtins, CLI ----
 file(GLOB_RECURSE GFX_INTERP_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/interp/*.c)
 list(REMOVE_ITEM GFX_INTERP_SRC ${CMAKE_SOURCE_DIR}/interp/main.c)
-add_library(gfx_interp STATIC ${GFX_INTERP_SRC})
+# help() quotes the reference: the pages are compiled in (interp/help.h).
+file(GLOB GFX_HELP_DOCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/docs/language.md
+     ${CMAKE_SOURCE_DIR}/docs/repl.md ${CMAKE_SOURCE_DIR}/docs/lang/*.md)
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/help_docs.c
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/help_docs.c
+          "-DFILES=${GFX_HELP_DOCS}" -P ${CMAKE_SOURCE_DIR}/tools/embed-docs.cmake
+  DEPENDS ${GFX_HELP_DOCS} ${CMAKE_SOURCE_DIR}/tools/embed-docs.cmake VERBATIM)
+add_library(gfx_interp STATIC ${GFX_INTERP_SRC} ${CMAKE_BINARY_DIR}/help_docs.c)
 target_include_directories(gfx_interp PUBLIC ${CMAKE_SOURCE_DIR}/interp)
 target_compile_options(gfx_interp PRIVATE ${GFX_WARN})
 target_compile_definitions(gfx_interp PRIVATE GFX_VERSION="${PROJECT_VERSION}")
@@ -79,6 +88,13 @@ if(EDIT_LIBRARY AND EDIT_INCLUDE_DIR)
   target_compile_definitions(gfx_interp PRIVATE GFX_HAVE_EDITLINE=1)
   target_include_directories(gfx_interp PRIVATE ${EDIT_INCLUDE_DIR})
   target_link_libraries(gfx_interp PUBLIC ${EDIT_LIBRARY})
+endif()
+if(SDL2_FOUND)
+  target_compile_definitions(gfx_interp PRIVATE GFX_HAVE_SDL2=1)
+  target_link_libraries(gfx_interp PUBLIC SDL2::SDL2)
+  message(STATUS "SDL2 found: gfxlab --window is available")
+else()
+  message(STATUS "SDL2 not found (Debian: libsdl2-dev): gfxlab is built without --window")
 endif()
 
 add_executable(gfxlab ${CMAKE_SOURCE_DIR}/interp/main.c)

@@ -809,3 +809,16 @@ void bi_write_reference(Interp *I, FILE *f, bool md)
         }
     }
 }
+
+/* {====== The tables, for help() ======} */
+
+const char *bi_domain(Interp *I, int i, const Builtin **fns, const BiConst **consts,
+                      const BiConst **extra)
+{
+    if (i < 0 || i >= (int)(sizeof domains / sizeof *domains) - 1)
+        return NULL;
+    *fns = domains[i].fns;
+    *consts = domains[i].consts;
+    *extra = domains[i].fns == bi_draw_table && I->reg->bgi ? I->reg->bgi : bi_no_consts;
+    return domains[i].name;
+}

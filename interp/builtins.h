@@ -107,6 +107,13 @@ const BiConst *bi_lookup_const(Interp *I, const char *name);
 Value bi_call(Interp *I, const Builtin *bi, const Ast *call, Value *args, const Ast **nodes,
               int nargs, const Ast *block);
 
+/* Domain i of the reference (0, 1, ... in documentation order): returns its
+ * heading and sets its functions, its constants and extra constants (the
+ * BGI names, for the drawing domain; else an empty list), all terminated by
+ * a NULL name; NULL past the last domain. */
+const char *bi_domain(Interp *I, int i, const Builtin **fns, const BiConst **consts,
+                      const BiConst **extra);
+
 /* Print the reference (markdown when md is true) to f. */
 void bi_write_reference(Interp *I, FILE *f, bool md);
 

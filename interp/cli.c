@@ -7,6 +7,8 @@
 #include "diag.h"
 #include "interp.h"
 #include "codec/png_io.h"
+#include "view.h"
+#include "window.h"
 
 #include <errno.h>
 #include <math.h>
@@ -36,6 +38,11 @@ static const char usage_text[] =
     "                      no '..', no links out); default time limit 10 s\n"
     "  --report FILE       write a JSON summary of the run (status, error, outputs)\n"
     "  --frame N           render only frame N of a timeline, as a PNG\n"
+    "  --watch             run FILE again whenever it is saved; show each picture or error\n"
+    "  --window            show the picture in a window (with a script, the REPL or --watch)\n"
+    "  --preview FILE      REPL and --watch: rewrite the PNG FILE after each change\n"
+    "                      instead of showing the picture in the terminal\n"
+    "  --no-preview        REPL and --watch: no pictures in the terminal\n"
     "  --max-steps N       stop after N steps (default 100000000)\n"
     "  --max-depth N       at most N nested calls (default 1000, at most 100000)\n"
     "  --max-time SECONDS  stop after this much wall time (default: no limit)\n"
@@ -50,7 +57,8 @@ static const char usage_text[] =
     "exit status: 0 ok, 64 usage error, 65 syntax error, 70 runtime error or limit,\n"
     "74 input/output error.\n"
     "A script that saves nothing but draws leaves NAME.png (NAME: the script's file\n"
-    "name, 'out' for -e and standard input) in the output directory.\n";
+    "name, 'out' for -e and standard input) in the output directory; one that fails\n"
+    "after drawing leaves NAME.error.png, the picture as far as it got.\n";
 
 /* {====== Option parsing ======} */
 
@@ -127,6 +135,10 @@ static int parse_option(Options *o, int argc, char **argv, int *i)
         if (!next)
             return bad_usage("option %s needs a file name", a);
         o->report = next;
+    } else if (strcmp(a, "--preview") == 0) {
+        if (!next)
+            return bad_usage("option %s needs a file name", a);
+        o->preview = next;
     } else if (strcmp(a, "-D") == 0) {
         int rc = parse_define(o, next);
         if (rc)
@@ -159,8 +171,31 @@ static int parse_flag(Options *o, const char *a, bool *handled)
         o->repl = true;
     else if (strcmp(a, "--sandbox") == 0)
         o->sandbox = true;
+    else if (strcmp(a, "--watch") == 0)
+        o->watch = true;
+    else if (strcmp(a, "--window") == 0)
+        o->window = true;
+    else if (strcmp(a, "--no-preview") == 0)
+        o->no_preview = true;
     else
         *handled = false;
+    return 0;
+}
+
+/* --watch, --window: what they need and what they do not go with. */
+static int check_live_options(const Options *o)
+{
+    if (o->watch && (!o->script || strcmp(o->script, "-") == 0))
+        return bad_usage("--watch needs a script file to watch%s", "");
+    if ((o->watch || o->window) && o->sandbox)
+        return bad_usage("%s is for working at your desk, not with --sandbox",
+                         o->watch ? "--watch" : "--window");
+    if (o->watch && (o->report || o->frame >= 0 || o->check_only))
+        return bad_usage("--watch does not go with %s",
+                         o->report ? "--report" : o->frame >= 0 ? "--frame" : "--check");
+    if (o->window && !win_supported())
+        return bad_usage("--window: this gfxlab was built without SDL2 (install libsdl2-dev "
+                         "and build again)%s", "");
     return 0;
 }
 
@@ -186,7 +221,7 @@ static int parse_args(Options *o, int argc, char **argv)
     }
     if (o->script && o->code)
         return bad_usage("give either a script file or -e CODE, not both%s", "");
-    return 0;
+    return check_live_options(o);
 }
 
 /* {====== Running ======} */
@@ -370,15 +405,38 @@ static int implicit_save(Interp *I, const Options *o, const char *name)
     return rc;
 }
 
+/* A script that failed after drawing leaves NAME.error.png: the picture as
+ * far as it got (not under --sandbox, whose outputs are what the script
+ * saved, nor for --frame). */
+static void error_picture(Interp *I, const Options *o, const char *name)
+{
+    if (!I->touched || !I->doc || o->sandbox || o->frame >= 0)
+        return;
+    char stem[256], file[300], full[4400], err[300];
+    stem_of(name, stem, sizeof stem);
+    snprintf(file, sizeof file, "%s.error.png", stem);
+    cli_out_path(I, file, full, sizeof full);
+    if (view_save_png(I, full, err, sizeof err) != RS_OK) {
+        diag_plain(stderr, "%s", err);
+        return;
+    }
+    interp_note_output(I, full);
+    if (!o->quiet)
+        fprintf(stderr, "gfxlab: wrote %s (the picture as far as the script got)\n", full);
+}
+
 static int run_source(Interp *I, const Options *o, const char *name, char *text, size_t len)
 {
     int rc = interp_run(I, name, text, len, false);
     fflush(I->out);
+    const char *stem = o->script && strcmp(o->script, "-") != 0 ? o->script : "out";
     if (rc) {
         diag_print(stderr, &I->err);
+        if (rc != EXIT_SYNTAX)
+            error_picture(I, o, stem);
         return rc;
     }
-    return implicit_save(I, o, o->script && strcmp(o->script, "-") != 0 ? o->script : "out");
+    return implicit_save(I, o, stem);
 }
 
 static int run_file(Interp *I, const Options *o)
@@ -407,6 +465,13 @@ static int run_file(Interp *I, const Options *o)
     return rc;
 }
 
+int cli_run(Interp *I, const Options *o)
+{
+    if (o->code)
+        return run_source(I, o, "<-e>", (char *)o->code, strlen(o->code));
+    return run_file(I, o);
+}
+
 /* {====== Entry ======} */
 
 typedef struct Job {
@@ -425,7 +490,7 @@ static void anim_progress(void *ud, int done, int total)
     fflush(stderr);
 }
 
-static int setup(Interp *I, const Options *o)
+int cli_setup(Interp *I, const Options *o)
 {
     if (o->out_dir) {
         if (make_dir(o->out_dir) != 0) {
@@ -472,29 +537,28 @@ static int run_job(Options *o)
     double t0 = interp_now();
     if (o->sandbox && o->lim.max_seconds <= 0)
         o->lim.max_seconds = 10;
+    if (o->watch)
+        return cli_watch(o);
     Interp *I = interp_new(&o->lim);
     if (!I) {
         diag_plain(stderr, "out of memory");
         return EXIT_RUNTIME;
     }
-    int rc = setup(I, o);
+    int rc = cli_setup(I, o);
     if (rc) {
         interp_free(I);
         return rc;
     }
     if (o->list_builtins)
         bi_write_reference(I, stdout, o->markdown);
-    else if (o->code)
-        rc = run_source(I, o, "<-e>", (char *)o->code, strlen(o->code));
     else if (o->script && o->check_only)
         rc = check_only(I, o);
-    else if (o->script)
-        rc = run_file(I, o);
-    else if (o->repl || isatty(0))
-        rc = cli_repl(I, o);
+    else if (!o->code && !o->script && (o->repl || isatty(0)))
+        rc = cli_repl(&I, o);
     else {
-        o->script = "-";
-        rc = run_file(I, o);
+        if (!o->code && !o->script)
+            o->script = "-";
+        rc = o->window ? cli_run_window(I, o) : cli_run(I, o);
     }
     if (o->report)
         cli_write_report(o, I, rc, interp_now() - t0);

@@ -31,6 +31,10 @@ typedef struct Options {
     bool list_builtins, markdown, repl, quiet, check_only, sandbox;
     const char *report;     /* --report FILE: a JSON summary of the run */
     long frame;             /* --frame N, -1 = all */
+    bool watch;             /* --watch: run the script again whenever it is saved */
+    bool window;            /* --window: the picture in a window (SDL2) */
+    bool no_preview;        /* --no-preview: no pictures in the terminal */
+    const char *preview;    /* --preview FILE: rewrite this PNG instead */
 } Options;
 
 /* The program: parse argv, run, return the exit status. */
@@ -45,8 +49,27 @@ int cli_save_canvas(Interp *I, const char *path);
 /* The output directory's path for a file name. */
 void cli_out_path(Interp *I, const char *file, char *buf, size_t cap);
 
-/* The interactive prompt (repl.c): reads statements until end of input. */
-int cli_repl(Interp *I, const Options *o);
+/* Apply the options to a new interpreter (output folder, sandbox, -D, the
+ * --frame mode). Returns 0, or an exit code after printing why. */
+int cli_setup(Interp *I, const Options *o);
+
+/* Run o's -e code or script file (or standard input) as gfxlab FILE does:
+ * the diagnostics on stderr, the implicit NAME.png / NAME.gif, and
+ * NAME.error.png with the picture so far when the script fails. Returns
+ * the exit status. */
+int cli_run(Interp *I, const Options *o);
+
+/* The interactive prompt (repl.c): reads statements until end of input.
+ * :reset and :undo replace the interpreter, so it takes its address. */
+int cli_repl(Interp **I, const Options *o);
+
+/* --watch (watch.c): run the script, and again whenever it is saved,
+ * showing each result; until Ctrl-C (or the window is closed). */
+int cli_watch(const Options *o);
+
+/* --window for a plain run (watch.c): run, show the result in the window
+ * and wait until it is closed. */
+int cli_run_window(Interp *I, const Options *o);
 
 /* Write the JSON report of a finished run to o->report (report.c). I may be
  * NULL when no interpreter could be made. */

@@ -3,6 +3,7 @@
 #include "builtins.h"
 #include "image/colorspace.h"
 #include "eval.h"
+#include "help.h"
 #include "xmath.h"
 
 #include <math.h>
@@ -560,6 +561,8 @@ const Builtin bi_core_table[] = {
     {"rgb", bi_rgb, "r:num, g:num, b:num, a:num?", "A colour from 0..255 channels."},
     {"rgba", bi_rgb, "r:num, g:num, b:num, a:num", "A colour with alpha, all channels 0..255."},
     {"hsv", bi_hsv, "h:num, s:num, v:num, a:num?", "A colour from hue (degrees), saturation and value (0..1)."},
+    {"help", bi_help, "topic:any?",
+     "Help on a builtin, constant or keyword: help(circle), help(\"for\"); help() lists them."},
     {NULL, NULL, NULL, NULL},
 };
 

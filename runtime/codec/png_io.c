@@ -173,3 +173,32 @@ int png_save(RsCtx *ctx, const char *path, const RsImage *im, const PngSaveOpts 
     int rc2 = rs_atomic_close(ctx, f, tmp, path, rc == RS_OK);
     return rc == RS_OK ? rc2 : rc;
 }
+
+int png_encode(RsCtx *ctx, const RsImage *im, const PngSaveOpts *opts, uint8_t **out, size_t *n)
+{
+    PngColor color = opts && opts->color != PNG_AUTO ? opts->color : png_auto_color(im);
+    int level = opts && opts->level >= 0 && opts->level <= 9 ? opts->level : 6;
+    char *mem = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&mem, &len);
+    uint8_t *row = rs_malloc(ctx, (size_t)im->w * 4);
+    if (!f || !row) {
+        if (f)
+            fclose(f);
+        free(mem);
+        rs_free(ctx, row);
+        return row ? rs_fail(ctx, "cannot encode a PNG: out of memory") : RS_ERR;
+    }
+    ctx->err[0] = 0;
+    int rc = write_png(ctx, f, "(memory)", im, color, level, row);
+    rs_free(ctx, row);
+    if (fclose(f) != 0 && rc == RS_OK)
+        rc = rs_fail(ctx, "cannot encode a PNG: out of memory");
+    *out = rc == RS_OK ? rs_malloc(ctx, len ? len : 1) : NULL;
+    if (*out) {
+        memcpy(*out, mem, len);
+        *n = len;
+    }
+    free(mem);
+    return *out ? RS_OK : RS_ERR;
+}

@@ -31,6 +31,10 @@ typedef struct PngSaveOpts {
  * naming the reason ("cannot write 'out/x.png': No such file or directory"). */
 int png_save(RsCtx *ctx, const char *path, const RsImage *im, const PngSaveOpts *opts);
 
+/* The PNG file of im in memory: *out (allocated on ctx, free with rs_free)
+ * holds *n bytes, the same bytes png_save would write. RS_OK or RS_ERR. */
+int png_encode(RsCtx *ctx, const RsImage *im, const PngSaveOpts *opts, uint8_t **out, size_t *n);
+
 /* The colour type PNG_AUTO would choose for im. */
 PngColor png_auto_color(const RsImage *im);
 
