@@ -571,20 +571,21 @@ void help_list(Interp *I, FILE *f)
 
 /* {====== The builtin ======} */
 
-/* The name the argument stands for: as written (help(circle), help(RED)),
- * a string, or a function value's name; NULL otherwise. */
+/* The name the argument stands for: a function value's own name
+ * (help(f) after let f = sin is sin's help), else the name as written
+ * (help(RED), help(x)), else a string's text; NULL otherwise. */
 static const char *topic_name(BiArgs *a)
 {
     const Ast *n = a->node[0];
     Value v = a->v[0];
-    if (n && n->kind == AST_IDENT)
-        return n->str;
-    if (val_is(v, OBJ_STR))
-        return AS_STR(v)->chars;
     if (val_is(v, OBJ_BUILTIN))
         return ((ObjBuiltin *)v.as.obj)->bi->name;
     if (val_is(v, OBJ_FN))
         return AS_FN(v)->name;
+    if (n && n->kind == AST_IDENT)
+        return n->str;
+    if (val_is(v, OBJ_STR))
+        return AS_STR(v)->chars;
     return NULL;
 }
 

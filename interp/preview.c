@@ -245,7 +245,13 @@ int pv_encode(RsCtx *ctx, PvTerm *t, const RsImage *im, int cols, int rows, unsi
         if (rc == RS_OK)
             rc = term_buf_str(ctx, out, "\0338");
         break;
-    case PV_KITTY: rc = term_kitty(ctx, out, s, id ? id : t->next_id++, c, *lines); break;
+    case PV_KITTY:
+        /* a numbered picture replaces the one shown under that number */
+        if (id)
+            rc = term_buf_fmt(ctx, out, "\033_Ga=d,d=I,i=%u,q=2\033\\", id);
+        if (rc == RS_OK)
+            rc = term_kitty(ctx, out, s, id ? id : t->next_id++, c, *lines);
+        break;
     case PV_ITERM:
         rc = term_buf_str(ctx, out, "\0337");
         if (rc == RS_OK)
@@ -345,19 +351,19 @@ void pv_play(RsCtx *ctx, PvTerm *t, RsImage *const *frames, const int *delays, i
         n = 0;
     double due = now_ms(), stop = due + PV_PLAY_SECONDS * 1000.0;
     for (int k = 0; k < n; k++) {
-        bool last = k == n - 1 || due > stop;
-        if (!last && k > 0 && wait_or_input(due))
-            last = true;
-        int at = last ? n - 1 : k;
+        bool jump = due > stop; /* played long enough: on to the last frame */
+        if (k > 0 && !jump && wait_or_input(due))
+            jump = true;
+        int at = jump ? n - 1 : k;
         if (term_buf_str(ctx, &b, "\033[?2026h") != RS_OK ||
             pv_encode(ctx, t, frames[at], t->cols, rows, id, false, &b, &lines) != RS_OK ||
             term_buf_str(ctx, &b, "\033[?2026l") != RS_OK)
             break;
         pv_write(t->out, b.s, b.len);
         b.len = 0;
-        due += pv_delay_ms(delays[at]);
-        if (last)
+        if (at == n - 1)
             break;
+        due += pv_delay_ms(delays[at]);
     }
     b.len = 0;
     if (term_buf_fmt(ctx, &b, "\033[%dB\r", lines) == RS_OK)

@@ -64,9 +64,10 @@ void pv_fit(const PvTerm *t, int w, int h, int cols, int rows, int *fw, int *fh)
 int pv_lines(const PvTerm *t, int fh);
 
 /* Append to out the bytes that show im, fitted to cols x rows cells, at the
- * cursor; the cursor ends where it started. id: the kitty image number (0:
- * a new one each time). erase_eol: half-block lines clear the rest of
- * their line. *lines receives the lines taken. RS_OK or RS_ERR. */
+ * cursor; the cursor ends where it started. id: the kitty image number (a
+ * picture of the same number is replaced; 0: a new number each time).
+ * erase_eol: half-block lines clear the rest of their line. *lines
+ * receives the lines taken. RS_OK or RS_ERR. */
 int pv_encode(RsCtx *ctx, PvTerm *t, const RsImage *im, int cols, int rows, unsigned id,
               bool erase_eol, TermBuf *out, int *lines);
 

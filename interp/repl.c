@@ -44,6 +44,7 @@ typedef struct Repl {
     Entry *acc;         /* the accepted statements, in order */
     int nacc, cap;
     bool failed;        /* the last statement raised after it may have changed things */
+    bool leftovers;     /* a statement raised since the last rebuild */
     bool told;          /* the --preview file was announced */
     bool quit;
 } Repl;
@@ -119,6 +120,7 @@ static void run_statement(Repl *R, const char *name, const char *text, size_t le
         diag_plain(stderr, "out of memory: this statement will be missing from :undo and "
                    ":save-script");
     R->failed = rc != 0 && rc != EXIT_SYNTAX;
+    R->leftovers = R->leftovers || R->failed;
     show(R, &mark);
 }
 
@@ -179,10 +181,11 @@ static void cmd_undo(Repl *R)
     if (R->failed)
         printf("undone: what the failed statement left\n");
     else
-        printf("undone: %.*s\n", (int)strcspn(R->acc[keep].text, "\n"), R->acc[keep].text);
+        printf("undone: %.*s%s\n", (int)strcspn(R->acc[keep].text, "\n"), R->acc[keep].text,
+               R->leftovers ? " (and what a failed statement before it left)" : "");
     bool had_canvas = (*R->pI)->doc != NULL;
     rebuild(R, keep);
-    R->failed = false;
+    R->failed = R->leftovers = false;
     ViewMark mark = view_mark(*R->pI);
     if (!(*R->pI)->doc && had_canvas) {
         view_forget(&R->view);
@@ -194,7 +197,7 @@ static void cmd_undo(Repl *R)
 static void cmd_reset(Repl *R)
 {
     drop_entries(R, 0);
-    R->failed = false;
+    R->failed = R->leftovers = false;
     rebuild(R, 0);
     view_forget(&R->view);
     printf("a fresh start: a new canvas, no variables\n");

@@ -175,8 +175,6 @@ static void add_picture(Watch *w, TermBuf *b, int rows)
     int lines = 0;
     if (!im || rows < 1 || t->proto == PV_NONE)
         return;
-    if (t->proto == PV_KITTY)
-        term_buf_str(&w->view.ctx, b, "\033_Ga=d,d=I,i=1,q=2\033\\");
     if (pv_encode(&w->view.ctx, t, im, t->cols, rows, 1, true, b, &lines) == RS_OK)
         term_buf_fmt(&w->view.ctx, b, "\033[%dB\r", lines);
     w->pic_lines = lines;

@@ -38,6 +38,7 @@ need_pkgs \
     libgif-dev /usr/include/gif_lib.h  libjpeg-dev /usr/include/jpeglib.h \
     libfreetype-dev /usr/include/freetype2/ft2build.h \
     libedit-dev /usr/include/editline/readline.h \
+    libsdl2-dev /usr/include/SDL2/SDL.h \
     fonts-dejavu-core /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
 
 JOBS=$(nproc 2>/dev/null || echo 2)

@@ -34,8 +34,9 @@ printf 'canvas(3, 3)\nsave("missing-dir/x.png")\n' > fail.gfx
 expect_rc 74 "$GFX" -o o3 fail.gfx
 expect_file stderr.txt "fail.gfx:2:6: error: save: cannot write 'o3/missing-dir/x.png': No such file or directory
     2 | save(\"missing-dir/x.png\")
-      |      ^~~~~~~~~~~~~~~~~~~"
-check '[ -z "$(ls -A o3)" ]' "a failed save leaves nothing behind"
+      |      ^~~~~~~~~~~~~~~~~~~
+gfxlab: wrote o3/fail.error.png (the picture as far as the script got)"
+check '[ "$(ls -A o3)" = fail.error.png ]' "a failed save leaves nothing behind but the error picture"
 expect_rc 70 "$GFX" -e 'canvas(1, 1); save("x.bmp")'
 check 'grep -q "unsupported file type" stderr.txt' "unknown extensions are refused"
 finish

@@ -1,17 +1,19 @@
 # Bad output for the web side: unwritable paths, a size budget that cannot
 # be met, a page that cannot be written. Each is a clear error with the
-# right exit status, and no file — partial, temporary or finished — is left.
+# right exit status, and no file — partial, temporary or finished — is left
+# (besides NAME.error.png, the picture of a run that failed after drawing).
 . "$(dirname "$0")/lib.sh"
 DATA=$SRC/examples/data
 mkdir -p o
-nothing_left() { [ -z "$(ls -A o)" ]; }
+nothing_left() { [ -z "$(ls -A o | grep -v '\.error\.png$')" ]; }
 
 # save(..., optimize: true) and save_image() into a missing directory: I/O error 74
 printf 'canvas(8, 8)\nsave("missing/x.png", optimize: true)\n' > s1.gfx
 expect_rc 74 "$GFX" -o o s1.gfx
 expect_file stderr.txt "s1.gfx:2:6: error: save: cannot write 'o/missing/x.png': No such file or directory
     2 | save(\"missing/x.png\", optimize: true)
-      |      ^~~~~~~~~~~~~~~"
+      |      ^~~~~~~~~~~~~~~
+gfxlab: wrote o/s1.error.png (the picture as far as the script got)"
 check nothing_left "a failed optimized save leaves nothing"
 printf 'canvas(8, 8)\nsave_image(getimage(0, 0, 7, 7), "missing/x.png", colors: 4)\n' > s2.gfx
 expect_rc 74 "$GFX" -o o s2.gfx
@@ -36,7 +38,7 @@ mkdir o/page.html
 printf 'webpage("page.html", images: ["%s/coffee.png"], optimize: false)\n' "$DATA" > w1.gfx
 expect_rc 74 "$GFX" -o o w1.gfx
 check 'grep -q "webpage: cannot write .o/page.html." stderr.txt' "the page's write error names it: $(head -1 stderr.txt)"
-check '[ "$(ls -A o)" = page.html ] && [ -z "$(ls -A o/page.html)" ]' "no image or temporary file is left"
+check '[ "$(ls -A o | grep -v "\.error\.png$")" = page.html ] && [ -z "$(ls -A o/page.html)" ]' "no image or temporary file is left"
 rmdir o/page.html
 # a page in a missing directory: nothing is written at all
 printf 'canvas(8, 8)\nwebpage("missing/page.html", images: [getimage(0, 0, 7, 7)])\n' > w2.gfx

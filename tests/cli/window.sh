@@ -1,0 +1,108 @@
+# gfxlab --window under Xvfb: the window shows the canvas at a whole
+# factor (a screenshot equals the PNG enlarged 8 times), the title follows
+# the mouse in canvas coordinates, s saves the picture shown, q closes;
+# frames play at their delays; the REPL's window follows its statements;
+# without a display the option fails cleanly. A build without SDL2 must
+# refuse --window with a message saying so.
+. "$(dirname "$0")/lib.sh"
+if ! "$GFX" --help | grep -q -- '--window'; then
+    echo "FAIL: --help does not mention --window"; exit 1
+fi
+printf 'canvas(40, 30)\nbackground(BLUE)\nsetcolor(YELLOW)\ncircle(20, 15, 10)\nputpixel(0, 0, RED)\n' > win.gfx
+"$GFX" --window -e 'print(1)' > probe.out 2> probe.err
+if grep -q "built without SDL2" probe.err; then
+    expect_rc 64 "$GFX" --window win.gfx
+    check 'grep -q "gfxlab: --window: this gfxlab was built without SDL2" stderr.txt' "no SDL2: says so"
+    echo "(built without SDL2: only the refusal was tested)"
+    finish
+    exit
+fi
+for tool in Xvfb xdotool import xwininfo; do
+    command -v $tool >/dev/null || { echo "FAIL: $tool is missing (tools/test.sh installs it)"; exit 1; }
+done
+
+# no display at all
+expect_rc 74 env -u DISPLAY -u WAYLAND_DISPLAY "$GFX" --window win.gfx
+check 'grep -q "cannot open a window: no display" stderr.txt' "no display: a clear error"
+
+Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3> dnum 2> xvfb.log &
+xvfb=$!
+trap 'kill $xvfb 2>/dev/null' EXIT
+i=0; until [ -s dnum ] || [ $i -gt 100 ]; do sleep 0.1; i=$((i+1)); done
+DISPLAY=:$(cat dnum)
+export DISPLAY
+unset WAYLAND_DISPLAY
+
+# the window of the window with this name, once it is on the screen
+window_of() {
+    i=0
+    while [ $i -lt 200 ]; do
+        id=$(xdotool search --name "$1" 2>/dev/null | head -n 1)
+        if [ -n "$id" ] && xwininfo -id "$id" 2>/dev/null | grep -q IsViewable; then
+            sleep 0.3; echo "$id"; return 0
+        fi
+        sleep 0.1; i=$((i+1))
+    done
+    echo "FAIL: no window called '$1'" >&2
+    return 1
+}
+pixel() { convert "$1" -format "%[pixel:p{$2,$3}]" info:; }
+
+# {====== A script's picture ======}
+"$GFX" --window -o out win.gfx > w.out 2> w.err &
+gfx=$!
+id=$(window_of '^gfxlab: win - ') || fails=$((fails+1))
+import -window "$id" shot.png
+convert out/win.png -scale 800% big.png
+check '[ "$(compare -metric AE shot.png big.png null: 2>&1)" = 0 ]' \
+    "the window shows the canvas enlarged 8 times, pixel for pixel"
+check 'xdotool getwindowname $id | grep -q "40x30 at 8x"' "the title names the size and factor"
+xdotool mousemove --window "$id" 81 41
+sleep 0.3
+check 'xdotool getwindowname $id | grep -q "(10, 5)"' "the title shows the mouse at canvas (10, 5)"
+xdotool key --window "$id" s
+sleep 0.5
+check '[ "$(compare -metric AE out/win-window-1.png out/win.png null: 2>&1)" = 0 ]' \
+    "s saves the picture shown (out/win-window-1.png)"
+check 'xdotool getwindowname $id | grep -q "saved out/win-window-1.png"' "the title says where it saved"
+xdotool key --window "$id" q 2>/dev/null # (the key-up finds the window gone)
+wait $gfx
+check '[ $? = 0 ]' "q closes the window and the run ends with status 0"
+check 'grep -q "the picture is in a window" w.err' "the run says where the picture is"
+
+# {====== Frames at their delays ======}
+printf 'canvas(20, 10)\nframes(2, delay: 60) {\n  if frame == 0 { background(RED) } else { background(GREEN) }\n}\n' > anim.gfx
+"$GFX" --window -o out anim.gfx > a.out 2> a.err &
+gfx=$!
+id=$(window_of '^gfxlab: anim - ') || fails=$((fails+1))
+seen=""
+for k in 1 2 3 4 5 6 7 8 9 10 11 12; do
+    import -window "$id" f.png
+    seen="$seen $(pixel f.png 5 5)"
+    sleep 0.2
+done
+check 'echo "$seen" | grep -q "srgb(170,0,0)" && echo "$seen" | grep -q "srgb(0,170,0)"' \
+    "both frames are shown in turn (saw:$seen)"
+xdotool key --window "$id" Escape 2>/dev/null
+wait $gfx
+
+# {====== The REPL's window ======}
+mkfifo in.fifo
+"$GFX" -i -q --window --no-preview < in.fifo > r.out 2> r.err &
+gfx=$!
+exec 4> in.fifo
+printf 'canvas(10, 10)\nbackground(RED)\n' >&4
+id=$(window_of '^gfxlab: repl - ') || fails=$((fails+1))
+import -window "$id" r1.png
+check '[ "$(pixel r1.png 3 3)" = "srgb(170,0,0)" ]' "the REPL's picture is in the window"
+printf 'background(GREEN)\n' >&4
+sleep 1
+import -window "$id" r2.png
+check '[ "$(pixel r2.png 3 3)" = "srgb(0,170,0)" ]' "the window follows the next statement"
+printf ':window\n' >&4
+sleep 0.5
+check '! xwininfo -id $id >/dev/null 2>&1 || ! xwininfo -id $id | grep -q IsViewable' ":window closes it"
+exec 4>&-
+wait $gfx
+check '[ $? = 0 ]' "the REPL ends normally"
+finish
