@@ -156,12 +156,12 @@ static bool collect_frames(View *v, Interp *I, int start, ViewPic *p)
 bool view_collect(View *v, Interp *I, const ViewMark *mark, ViewPic *pic)
 {
     memset(pic, 0, sizeof *pic);
-    if (!I->doc)
-        return false;
+    int start = first_new_frame(I, mark);
+    if (!I->doc || (start < 0 && v->shown && !I->touched))
+        return false; /* the canvas was not even looked at */
     RsImage *now = img_doc_composite(&v->ctx, I->doc);
     if (!now)
         return false;
-    int start = first_new_frame(I, mark);
     bool same = v->shown && rs_image_equal(v->shown, now);
     if (start < 0 && same) {
         rs_image_free(&v->ctx, now);
@@ -210,7 +210,9 @@ void view_publish(View *v, const ViewPic *pic)
 bool view_changed(View *v, Interp *I, const ViewMark *mark)
 {
     ViewPic pic;
-    if (!view_collect(v, I, mark, &pic))
+    bool changed = view_collect(v, I, mark, &pic);
+    I->touched = false;
+    if (!changed)
         return false;
     if (pic.n > 1)
         pv_play(&v->ctx, &v->term, pic.frames, pic.delays, pic.n, v->reserve);

@@ -69,7 +69,8 @@ void view_forget(View *v);
 /* The recording's state now. */
 ViewMark view_mark(Interp *I);
 
-/* What changed in I since mark: false if nothing (no canvas, or the same
+/* What changed in I since mark: false if nothing (no canvas; nothing used
+ * the canvas since the last picture, I->touched being false; or the same
  * picture as last shown). The picture becomes the one last shown. */
 bool view_collect(View *v, Interp *I, const ViewMark *mark, ViewPic *pic);
 void view_pic_free(View *v, ViewPic *pic);
@@ -78,7 +79,8 @@ void view_pic_free(View *v, ViewPic *pic);
 void view_publish(View *v, const ViewPic *pic);
 
 /* The hook: collect, then show in the terminal below the cursor (frames
- * play), the file and the window. Returns true if something was shown. */
+ * play), the file and the window, and clear I->touched. Returns true if
+ * something was shown. */
 bool view_changed(View *v, Interp *I, const ViewMark *mark);
 
 /* Write I's picture to path as PNG on a context of its own (for the picture

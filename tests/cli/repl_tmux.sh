@@ -8,6 +8,17 @@ command -v tmux >/dev/null || { echo "FAIL: tmux is missing (tools/test.sh insta
 mkdir home
 # inside tmux the terminal is tmux itself: it answers the query, has no
 # kitty or sixel, so the pictures are half-blocks
+# expect_cells REGEX CELLS: the half-block cells on the screen below the
+# line matching REGEX become CELLS (waiting up to 10 s for the picture)
+expect_cells() {
+    i=0
+    while [ $i -lt 100 ]; do
+        tmux_screen -e | sed -n "/$1/,\$p" | half_block_cells > cells.txt
+        [ "$(cat cells.txt)" = "$2" ] && break
+        sleep 0.1; i=$((i+1))
+    done
+    expect_file cells.txt "$2"
+}
 start_repl() { tmux_start 100 40 "env -u GFXLAB_PREVIEW HOME=$OUT/home '$GFX' -q -o $OUT/pics"; }
 start_repl
 tmux_wait '>' # (keys typed before the prompt may go to the terminal query)
@@ -34,18 +45,13 @@ tmux_wait 'From docs/language.md, "13. 2D drawing":'
 # foreground and the lower one as background
 tmux_keys C-l 'canvas(4, 4)' Enter
 tmux_keys 'putpixel(0, 0, RED); putpixel(1, 1, WHITE); putpixel(3, 2, #00ff00); putpixel(2, 3, #0000ff)' Enter
-tmux_wait '> putpixel(0, 0, RED)'
-sleep 0.5
-tmux_screen -e | sed -n '/putpixel(0, 0, RED)/,$p' | half_block_cells > cells.txt
-expect_file cells.txt "170,0,0/0,0,0 0,0,0/255,255,255 0,0,0/0,0,0 0,0,0/0,0,0
+expect_cells 'putpixel(0, 0, RED)' "170,0,0/0,0,0 0,0,0/255,255,255 0,0,0/0,0,0 0,0,0/0,0,0
 0,0,0/0,0,0 0,0,0/0,0,0 0,0,0/0,0,255 0,255,0/0,0,0"
 
 # :undo: the drawing goes, and the picture shown again is all black
 tmux_keys ':undo' Enter
 tmux_wait 'undone: putpixel(0, 0, RED); putpixel(1, 1, WHITE)'
-sleep 0.5
-tmux_screen -e | sed -n '/undone: putpixel/,$p' | half_block_cells > cells.txt
-expect_file cells.txt "0,0,0/0,0,0 0,0,0/0,0,0 0,0,0/0,0,0 0,0,0/0,0,0
+expect_cells 'undone: putpixel' "0,0,0/0,0,0 0,0,0/0,0,0 0,0,0/0,0,0 0,0,0/0,0,0
 0,0,0/0,0,0 0,0,0/0,0,0 0,0,0/0,0,0 0,0,0/0,0,0"
 
 # Ctrl-C drops the unfinished statement; the next one runs alone

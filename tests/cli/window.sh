@@ -25,6 +25,13 @@ done
 expect_rc 74 env -u DISPLAY -u WAYLAND_DISPLAY "$GFX" --window win.gfx
 check 'grep -q "cannot open a window: no display" stderr.txt' "no display: a clear error"
 
+# Under AddressSanitizer, leaks are not checked while a window is open: SDL
+# and the X11 and D-Bus libraries it loads keep memory until the process
+# ends and unload themselves, so LeakSanitizer cannot tell whose it is.
+# (The runs without a display above are checked.)
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+export ASAN_OPTIONS
+
 Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3> dnum 2> xvfb.log &
 xvfb=$!
 trap 'kill $xvfb 2>/dev/null' EXIT
@@ -85,6 +92,24 @@ check 'echo "$seen" | grep -q "srgb(170,0,0)" && echo "$seen" | grep -q "srgb(0,
     "both frames are shown in turn (saw:$seen)"
 xdotool key --window "$id" Escape 2>/dev/null
 wait $gfx
+
+# {====== --watch with a window: it follows each save; closing it ends watching ======}
+printf 'canvas(12, 8)\nbackground(BLUE)\n' > w.gfx
+"$GFX" --watch --window -o out w.gfx > wa.out 2> wa.err &
+gfx=$!
+id=$(window_of '^gfxlab: w - ') || fails=$((fails+1))
+import -window "$id" w1.png
+check '[ "$(pixel w1.png 4 4)" = "srgb(0,0,170)" ]' "--watch --window shows the first run"
+sleep 0.3
+printf 'canvas(12, 8)\nbackground(MAGENTA)\n' > w.tmp && mv w.tmp w.gfx
+i=0
+until import -window "$id" w2.png && [ "$(pixel w2.png 4 4)" = "srgb(170,0,170)" ] || [ $i -gt 50 ]; do
+    sleep 0.1; i=$((i+1))
+done
+check '[ "$(pixel w2.png 4 4)" = "srgb(170,0,170)" ]' "the window follows the save"
+xdotool key --window "$id" q 2>/dev/null
+wait $gfx
+check '[ $? = 0 ]' "closing the window ends --watch with status 0"
 
 # {====== The REPL's window ======}
 mkfifo in.fifo
