@@ -460,6 +460,50 @@ static void start(Repl *R)
                ":help for help; Ctrl-D quits\n", GFX_VERSION);
 }
 
+/* Add a line to the statement being typed (buf, len); false when out of
+ * memory. */
+static bool gather(char **buf, size_t *len, const char *line)
+{
+    size_t n = strlen(line);
+    char *nb = realloc(*buf, *len + n + 2);
+    if (!nb)
+        return false;
+    memcpy(nb + *len, line, n);
+    *len += n;
+    nb[(*len)++] = '\n';
+    nb[*len] = 0;
+    *buf = nb;
+    return true;
+}
+
+/* Read and run until the end of input or :quit. */
+static void loop(Repl *R, ReplEdit *ed)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    while (!R->quit) {
+        edit_bind(ed, *R->pI);
+        bool cancelled;
+        char *line = edit_read(ed, len ? ".. " : "> ", &cancelled);
+        if (!line)
+            break;
+        bool ok = true;
+        if (cancelled)
+            len = 0;
+        else if (len == 0 && line[0] == ':')
+            command(R, line);
+        else if ((ok = gather(&buf, &len, line)) &&
+                 interp_check_complete(*R->pI, buf, len) >= 0) { /* else: read more lines */
+            chunk(R, buf, len);
+            len = 0;
+        }
+        free(line);
+        if (!ok)
+            break;
+    }
+    free(buf);
+}
+
 int cli_repl(Interp **I, const Options *o)
 {
     Repl R;
@@ -468,42 +512,7 @@ int cli_repl(Interp **I, const Options *o)
     R.o = o;
     start(&R);
     ReplEdit *ed = edit_open(*I);
-    char *buf = NULL;
-    size_t len = 0;
-    while (!R.quit) {
-        edit_bind(ed, *I);
-        bool cancelled;
-        char *line = edit_read(ed, len ? ".. " : "> ", &cancelled);
-        if (!line)
-            break;
-        if (cancelled) {
-            free(line);
-            len = 0;
-            continue;
-        }
-        if (len == 0 && line[0] == ':') {
-            command(&R, line);
-            free(line);
-            continue;
-        }
-        size_t n = strlen(line);
-        char *nb = realloc(buf, len + n + 2);
-        if (!nb) {
-            free(line);
-            break;
-        }
-        buf = nb;
-        memcpy(buf + len, line, n);
-        len += n;
-        buf[len++] = '\n';
-        buf[len] = 0;
-        free(line);
-        if (interp_check_complete(*I, buf, len) < 0)
-            continue; /* incomplete: read a continuation line */
-        chunk(&R, buf, len);
-        len = 0;
-    }
-    free(buf);
+    loop(&R, ed);
     edit_close(ed);
     drop_entries(&R, 0);
     free(R.acc);

@@ -191,8 +191,10 @@ void view_publish(View *v, const ViewPic *pic)
 {
     if (pic->n == 0)
         return;
-    if (v->file && png_save(&v->ctx, v->file, pic->frames[pic->n - 1], NULL) != RS_OK)
-        fprintf(stderr, "gfxlab: --preview: %s\n", v->ctx.err);
+    if (v->file && png_save(&v->ctx, v->file, pic->frames[pic->n - 1], NULL) != RS_OK) {
+        fprintf(stderr, "gfxlab: --preview: %s (no more tries)\n", v->ctx.err);
+        v->file = NULL;
+    }
     if (!view_window_open(v))
         return;
     RsImage **copies = rs_calloc(&v->ctx, (size_t)pic->n, sizeof *copies);
