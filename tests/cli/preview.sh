@@ -37,6 +37,16 @@ check '[ "$(wc -l < cells.txt)" = 20 ] && [ "$(head -n 1 cells.txt | wc -w)" = 8
     "2000x1000 shrinks to 80x40 pixels: 20 lines of 80 cells"
 check '[ "$(tr " " "\n" < cells.txt | sort -u)" = "170,0,0/170,0,0" ]' "every cell red"
 
+# the frames of a timeline play in place, one picture after the other
+printf 'canvas(2, 2)\nframes(3, delay: 2) { background(frame + 1) }\n' > anim.txt
+GFXLAB_PREVIEW=blocks "$GFX" -i -q < anim.txt > anim.out
+half_block_cells < anim.out > cells.txt
+expect_file cells.txt "0,0,0/0,0,0 0,0,0/0,0,0
+0,0,170/0,0,170 0,0,170/0,0,170
+0,170,0/0,170,0 0,170,0/0,170,0
+0,170,170/0,170,170 0,170,170/0,170,170"
+check 'LC_ALL=C grep -aq "${ESC}\[1A" anim.out' "each frame goes back over the one before"
+
 # none: no escape sequences at all
 GFXLAB_PREVIEW=none "$GFX" -i -q < draw.txt > none.out
 check '! grep -q "$ESC" none.out' "GFXLAB_PREVIEW=none sends no pictures"

@@ -67,6 +67,13 @@ print(canvas_hash() == h)"
 expect_rc 0 "$GFX" -q -o rerun pics2/s.gfx
 check 'cmp -s rerun/s.png pics2/pic.png' "the saved script redraws the picture :save wrote"
 
+# :window without a display: an error, and the session goes on
+printf ':window\nprint(2)\n' > win.txt
+expect_rc 0 sh -c "env -u DISPLAY -u WAYLAND_DISPLAY '$GFX' -i -q < win.txt"
+expect_file stdout.txt "> > 2
+> "
+check 'grep -q "window" stderr.txt' ":window says why it cannot open: $(cat stderr.txt)"
+
 # :load runs a file as if typed (errors located in it); :size; :reset;
 # commands by unique prefix; unknown and ambiguous commands; help.
 printf 'putpixel(3, 3, GREEN)\nputpixel(1, 2, "x")\n' > bad.gfx
