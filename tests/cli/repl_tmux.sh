@@ -17,6 +17,7 @@ expect_cells() {
         [ "$(cat cells.txt)" = "$2" ] && break
         sleep 0.1; i=$((i+1))
     done
+    [ "$(cat cells.txt)" = "$2" ] || { echo "the screen:"; tmux_screen | grep -v '^$'; }
     expect_file cells.txt "$2"
 }
 start_repl() { tmux_start 100 40 "env -u GFXLAB_PREVIEW HOME=$OUT/home '$GFX' -q -o $OUT/pics"; }
