@@ -516,21 +516,41 @@ void help_unknown(Interp *I, FILE *f, const char *name)
     fputs("help() lists every topic\n", f);
 }
 
-/* Names wrapped to 78 columns after an indent of 4. */
+/* Words wrapped to 78 columns; continuation lines start at column indent. */
 typedef struct Wrap {
     FILE *f;
     int col;
+    int indent;
 } Wrap;
+
+static void wrap_word_n(Wrap *w, const char *s, int n)
+{
+    if (w->col + n + 1 > 78) {
+        fprintf(w->f, "\n%*s", w->indent, "");
+        w->col = w->indent;
+    }
+    fprintf(w->f, " %.*s", n, s);
+    w->col += n + 1;
+}
 
 static void wrap_word(Wrap *w, const char *s)
 {
-    int n = (int)strlen(s);
-    if (w->col + n + 1 > 78) {
-        fputs("\n   ", w->f);
-        w->col = 3;
+    wrap_word_n(w, s, (int)strlen(s));
+}
+
+/* A command and its doc line, the doc wrapped in its column. */
+static void list_command(FILE *f, const HelpCmd *c)
+{
+    char head[40];
+    snprintf(head, sizeof head, "%s %s", c->name, c->args);
+    fprintf(f, "  %-19s", head);
+    Wrap w = {f, 21, 21};
+    for (const char *p = c->doc; *p;) {
+        int n = (int)strcspn(p, " ");
+        wrap_word_n(&w, p, n);
+        p += n + (p[n] == ' ');
     }
-    fprintf(w->f, " %s", s);
-    w->col += n + 1;
+    fputs("\n", f);
 }
 
 static void list_consts(Wrap *w, const BiConst *c)
@@ -544,13 +564,12 @@ void help_list(Interp *I, FILE *f)
     fputs("help(name) or :help name shows a builtin (its signature, doc line and reference),\n"
           "a constant, a keyword or a REPL command. The topics:\n\nKeywords:\n   ",
           f);
-    Wrap w = {f, 3};
+    Wrap w = {f, 3, 3};
     for (int i = 0; help_keywords[i]; i++)
         wrap_word(&w, help_keywords[i]);
     fputs("\n\nREPL commands:\n", f);
     for (int i = 0; i < RC_COUNT; i++)
-        fprintf(f, "    %-13s %-6s %s\n", help_commands[i].name, help_commands[i].args,
-                help_commands[i].doc);
+        list_command(f, &help_commands[i]);
     const Builtin *fns;
     const BiConst *consts, *extra;
     const char *title;
