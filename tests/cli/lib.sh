@@ -30,7 +30,9 @@ finish() { [ "$fails" -eq 0 ] && echo "ok" || { echo "$fails failure(s)"; exit 1
 # (The shell around CMD survives a Ctrl-C sent to CMD: the trap's handler
 # is reset for CMD itself.)
 tmux_start() {
-    TMUX_SOCK=$OUT/tmux.sock
+    # a socket per session: a server being stopped is never asked for the next
+    TMUX_N=$((${TMUX_N:-0} + 1))
+    TMUX_SOCK=$OUT/tmux$TMUX_N.sock
     trap tmux_stop EXIT
     tmux -S "$TMUX_SOCK" -f /dev/null new-session -d -x "$1" -y "$2" \
         "trap : INT; $3; echo EXIT=\$?; sleep 600"

@@ -32,13 +32,27 @@ check 'grep -q "cannot open a window: no display" stderr.txt' "no display: a cle
 ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 export ASAN_OPTIONS
 
-Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3> dnum 2> xvfb.log &
-xvfb=$!
+# A display of our own, at a number unlikely to be taken (tests elsewhere
+# may run their own Xvfb), checked to answer before it is used.
+xvfb=""
+for try in 1 2 3 4 5; do
+    n=$((100 + ($$ * 7 + try * 131) % 800))
+    Xvfb :$n -screen 0 1024x768x24 -nolisten tcp 2> xvfb.log &
+    xvfb=$!
+    i=0
+    until DISPLAY=:$n timeout 5 xwininfo -root >/dev/null 2>&1 || ! kill -0 $xvfb 2>/dev/null ||
+        [ $i -gt 100 ]; do sleep 0.1; i=$((i+1)); done
+    if DISPLAY=:$n timeout 5 xwininfo -root >/dev/null 2>&1; then break; fi
+    kill $xvfb 2>/dev/null; xvfb=""
+done
+[ -n "$xvfb" ] || { echo "FAIL: Xvfb did not start:"; cat xvfb.log; exit 1; }
 trap 'kill $xvfb 2>/dev/null' EXIT
-i=0; until [ -s dnum ] || [ $i -gt 100 ]; do sleep 0.1; i=$((i+1)); done
-DISPLAY=:$(cat dnum)
+DISPLAY=:$n
 export DISPLAY
 unset WAYLAND_DISPLAY
+# every X client below is given a time limit: a test must never wait forever
+import() { timeout 20 import "$@"; } # (timeout runs the program, not this function)
+xdotool() { timeout 20 xdotool "$@"; }
 
 # the window of the window with this name, once it is on the screen
 window_of() {
@@ -58,7 +72,7 @@ pixel() { convert "$1" -format "%[pixel:p{$2,$3}]" info:; }
 # {====== A script's picture ======}
 "$GFX" --window -o out win.gfx > w.out 2> w.err &
 gfx=$!
-id=$(window_of '^gfxlab: win - ') || fails=$((fails+1))
+id=$(window_of '^gfxlab: win - ') || { cat w.err; kill $gfx 2>/dev/null; fails=$((fails+1)); finish; }
 import -window "$id" shot.png
 convert out/win.png -scale 800% big.png
 check '[ "$(compare -metric AE shot.png big.png null: 2>&1)" = 0 ]' \
@@ -81,7 +95,7 @@ check 'grep -q "the picture is in a window" w.err' "the run says where the pictu
 printf 'canvas(20, 10)\nframes(2, delay: 60) {\n  if frame == 0 { background(RED) } else { background(GREEN) }\n}\n' > anim.gfx
 "$GFX" --window -o out anim.gfx > a.out 2> a.err &
 gfx=$!
-id=$(window_of '^gfxlab: anim - ') || fails=$((fails+1))
+id=$(window_of '^gfxlab: anim - ') || { cat a.err; kill $gfx 2>/dev/null; fails=$((fails+1)); finish; }
 seen=""
 for k in 1 2 3 4 5 6 7 8 9 10 11 12; do
     import -window "$id" f.png
@@ -97,7 +111,7 @@ wait $gfx
 printf 'canvas(12, 8)\nbackground(BLUE)\n' > w.gfx
 "$GFX" --watch --window -o out w.gfx > wa.out 2> wa.err &
 gfx=$!
-id=$(window_of '^gfxlab: w - ') || fails=$((fails+1))
+id=$(window_of '^gfxlab: w - ') || { cat wa.err; kill $gfx 2>/dev/null; fails=$((fails+1)); finish; }
 import -window "$id" w1.png
 check '[ "$(pixel w1.png 4 4)" = "srgb(0,0,170)" ]' "--watch --window shows the first run"
 sleep 0.3
@@ -117,7 +131,7 @@ mkfifo in.fifo
 gfx=$!
 exec 4> in.fifo
 printf 'canvas(10, 10)\nbackground(RED)\n' >&4
-id=$(window_of '^gfxlab: repl - ') || fails=$((fails+1))
+id=$(window_of '^gfxlab: repl - ') || { cat r.err; exec 4>&-; kill $gfx 2>/dev/null; fails=$((fails+1)); finish; }
 import -window "$id" r1.png
 check '[ "$(pixel r1.png 3 3)" = "srgb(170,0,0)" ]' "the REPL's picture is in the window"
 printf 'background(GREEN)\n' >&4
