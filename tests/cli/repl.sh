@@ -32,8 +32,8 @@ check '[ "$(grep -c "the picture is written to pv.png" stderr.txt)" = 1 ]' "the 
 # the accepted statements, which redraw the same picture.
 printf '%s\n' 'canvas(4, 4)' 'putpixel(1, 1, RED)' 'let n = 3' 'putpixel(2, 2, WHITE)' \
     'let h = canvas_hash()' 'n = 7' ':undo' 'print(n)' \
-    'putpixel(0, 0, YELLOW); putpixel(3, 3, "x")' ':undo' 'print(canvas_hash() == h)' \
-    'putpixel(0, 0, YELLOW); putpixel(3, 3, "x")' 'print(n)' ':undo' \
+    'putpixel(0, 0, YELLOW); putpixel(3, 3, [1])' ':undo' 'print(canvas_hash() == h)' \
+    'putpixel(0, 0, YELLOW); putpixel(3, 3, [1])' 'print(n)' ':undo' \
     'print(canvas_hash() == h)' ':undo' ':undo' 'putpixel(3, 0, BLUE)' \
     'print(canvas_hash() == h)' ':save pic.png' ':save-script s.gfx' > undo.txt
 expect_rc 0 sh -c "'$GFX' -i -q -o pics2 < undo.txt"
@@ -50,8 +50,8 @@ expect_file stdout.txt "> > > > > > > undone: n = 7
 > wrote pics2/pic.png
 > wrote pics2/s.gfx (8 statements)
 > "
-err="<repl>:1:40: error: bad argument #3 to 'putpixel' (color expected, got string)
-    1 | putpixel(0, 0, YELLOW); putpixel(3, 3, \"x\")
+err="<repl>:1:40: error: bad argument #3 to 'putpixel' (color expected, got list)
+    1 | putpixel(0, 0, YELLOW); putpixel(3, 3, [1])
       |                                        ^~~"
 expect_file stderr.txt "$err
 $err"
@@ -76,7 +76,7 @@ check 'grep -q "window" stderr.txt' ":window says why it cannot open: $(cat stde
 
 # :load runs a file as if typed (errors located in it); :size; :reset;
 # commands by unique prefix; unknown and ambiguous commands; help.
-printf 'putpixel(3, 3, GREEN)\nputpixel(1, 2, "x")\n' > bad.gfx
+printf 'putpixel(3, 3, GREEN)\nputpixel(1, 2, [1])\n' > bad.gfx
 printf 'let r = 5\n' > good.gfx
 printf '%s\n' ':load missing.gfx' ':load bad.gfx' ':l good.gfx' 'print(r)' ':size 8 6' \
     'print(getmaxx(), getmaxy())' ':size x' ':reset' 'print(r)' ':save a.png' ':nosuch' \
@@ -98,8 +98,8 @@ expect_file stdout.txt "> > > > 5
 help() lists every topic
 > " -n
 expect_file stderr.txt "gfxlab: error: cannot open 'missing.gfx': No such file or directory
-bad.gfx:2:16: error: bad argument #3 to 'putpixel' (color expected, got string)
-    2 | putpixel(1, 2, \"x\")
+bad.gfx:2:16: error: bad argument #3 to 'putpixel' (color expected, got list)
+    2 | putpixel(1, 2, [1])
       |                ^~~
 <repl>:1:7: error: undefined variable 'r'
     1 | print(r)
