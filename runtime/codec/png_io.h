@@ -8,6 +8,7 @@
  * a failed or interrupted save never leaves a partial file. Output is
  * deterministic: no time or text chunks, fixed compression settings.
  */
+#include "core/confine.h"
 #include "core/image.h"
 
 #include <stdbool.h>
@@ -33,15 +34,5 @@ int png_save(RsCtx *ctx, const char *path, const RsImage *im, const PngSaveOpts 
 
 /* The colour type PNG_AUTO would choose for im. */
 PngColor png_auto_color(const RsImage *im);
-
-/* {====== Atomic files (shared by every writer) ======} */
-
-/* Open a temporary file beside path for writing; *tmp receives its name
- * (owned, free with rs_free). NULL on failure with ctx->err set. */
-FILE *rs_atomic_open(RsCtx *ctx, const char *path, char **tmp);
-
-/* Finish an atomic write: close f and rename tmp over path when ok is true,
- * otherwise remove tmp. Frees tmp. Returns RS_OK or RS_ERR. */
-int rs_atomic_close(RsCtx *ctx, FILE *f, char *tmp, const char *path, bool ok);
 
 #endif
