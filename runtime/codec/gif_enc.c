@@ -186,10 +186,14 @@ static GifRect gif_diff_box(const uint32_t *a, const uint32_t *b, int w, int h)
 }
 
 /* A failure from giflib: name the file and the reason. */
+static int gif_failed(GifEnc *e);
+
 static int gif_fail_code(GifEnc *e, int code)
 {
     const char *msg = GifErrorString(code);
     e->failed = true;
+    if (e->ctx->stopped) /* the write was refused because a limit was reached */
+        return gif_failed(e);
     return rs_fail(e->ctx, "cannot write '%s': %s", e->path,
                    msg && code ? msg : "GIF encoder error");
 }
@@ -1179,7 +1183,7 @@ int gif_enc_add_frame(GifEnc *e, const RsImage *frame, int delay_cs)
         rc = gif_encode(e, delay_cs);
     if (rc != RS_OK)
         e->failed = true;
-    return rc;
+    return rc != RS_OK && e->ctx->stopped ? gif_failed(e) : rc;
 }
 
 /* Write everything still held and the trailer. */

@@ -40,6 +40,13 @@ void rs_canvas_init(RsCanvas *c, RsImage *img, uint8_t *index, size_t index_stri
     c->cy0 = 0;
     c->cx1 = img->w - 1;
     c->cy1 = img->h - 1;
+    c->work = NULL;
+}
+
+/* Count n pixels about to be written; false when the run has stopped. */
+static inline int counted(RsCanvas *c, uint64_t n)
+{
+    return !c->work || rs_tick(c->work, n) == RS_OK;
 }
 
 void rs_canvas_clip(RsCanvas *c, int x0, int y0, int x1, int y1)
@@ -154,7 +161,7 @@ static void write_px(RsCanvas *c, uint8_t *d, uint8_t *di, const RsPaint *p)
 
 void rs_plot(RsCanvas *c, int x, int y, const RsPaint *p)
 {
-    if (x < c->cx0 || x > c->cx1 || y < c->cy0 || y > c->cy1)
+    if (x < c->cx0 || x > c->cx1 || y < c->cy0 || y > c->cy1 || !counted(c, 1))
         return;
     uint8_t *di = c->index ? c->index + (size_t)y * c->index_stride + x : NULL;
     write_px(c, rs_px(c->img, x, y), di, p);
@@ -173,6 +180,8 @@ void rs_span(RsCanvas *c, int x0, int x1, int y, const RsPaint *p)
         x0 = c->cx0;
     if (x1 > c->cx1)
         x1 = c->cx1;
+    if (!counted(c, (uint64_t)(x1 - x0 + 1)))
+        return;
     uint8_t *d = rs_px(c->img, x0, y);
     uint8_t *di = c->index ? c->index + (size_t)y * c->index_stride + x0 : NULL;
     if (p->op == RS_OP_COPY) {
@@ -197,6 +206,8 @@ void rs_plot_cov(RsCanvas *c, int x, int y, const RsPaint *p, int coverage)
         rs_plot(c, x, y, p);
         return;
     }
+    if (!counted(c, 1))
+        return;
     uint8_t *d = rs_px(c->img, x, y);
     int a = p->rgba[3] * (coverage > 255 ? 255 : coverage);
     blend_over(d, p->rgba, (a + 127) / 255);

@@ -15,6 +15,7 @@
  * stack.
  */
 #include "image.h"
+#include "rs.h"
 
 #include <stdint.h>
 
@@ -50,6 +51,8 @@ typedef struct RsCanvas {
     size_t index_stride;     /* bytes per row of the index plane */
     const RsPalette *pal;    /* palette used by index ops (borrowed, not NULL) */
     int cx0, cy0, cx1, cy1;  /* clip rectangle, inclusive, in image pixels */
+    RsCtx *work;             /* pixels written are counted here (rs_tick), or NULL; once
+                                it has stopped, writes are skipped */
 } RsCanvas;
 
 /* The default BGI palette (EGA colours 0,1,2,3,4,5,20,7,56..63). */
@@ -60,7 +63,8 @@ void rs_default_rgb(int index, uint8_t rgb[3]);
 /* RGB of an EGA colour number 0..63 (rgbRGB bits, 0x55/0xAA levels). */
 void rs_ega_rgb(int ega, uint8_t rgb[3]);
 
-/* Set up a canvas over img (index plane optional) clipped to the image. */
+/* Set up a canvas over img (index plane optional) clipped to the image,
+ * counting no work. */
 void rs_canvas_init(RsCanvas *c, RsImage *img, uint8_t *index, size_t index_stride,
                     const RsPalette *pal);
 

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 /* Every block is preceded by this header; 16 bytes keeps max alignment. */
 typedef union RsBlock {
@@ -27,6 +28,7 @@ void rs_ctx_init(RsCtx *ctx)
 {
     memset(ctx, 0, sizeof *ctx);
     ctx->alloc = default_alloc;
+    ctx->steps = &ctx->own_steps;
 }
 
 int rs_mul2(size_t a, size_t b, size_t *out)
@@ -124,19 +126,93 @@ int rs_fail(RsCtx *ctx, const char *fmt, ...)
     return RS_ERR;
 }
 
-int rs_tick(RsCtx *ctx, uint64_t work)
+/* {====== Limits ======} */
+
+double rs_clock_wall(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+double rs_clock_cpu(void)
+{
+    struct timespec ts;
+    if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) != 0)
+        return 0;
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+const char *rs_limit_name(RsLimit limit)
+{
+    static const char *const names[RS_LIMIT_COUNT] = {
+        "", "cpu_time", "wall_time", "steps", "memory", "depth", "canvas_side",
+        "canvas_pixels", "stdout_bytes", "output_files", "output_bytes", "string_length",
+        "list_length", "layers", "frames"};
+    return limit > 0 && limit < RS_LIMIT_COUNT ? names[limit] : "";
+}
+
+int rs_stop(RsCtx *ctx, RsLimit limit, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(ctx->err, sizeof ctx->err, fmt, ap);
+    va_end(ap);
+    ctx->stopped = 1;
+    ctx->limit = limit;
+    return RS_STOP;
+}
+
+/* The first limit that is reached now, checked cheapest first. */
+static int check_limits(RsCtx *ctx)
+{
+    if (ctx->max_steps && *ctx->steps >= ctx->max_steps)
+        return rs_stop(ctx, RS_LIMIT_STEPS, "step limit of %llu reached",
+                       (unsigned long long)ctx->max_steps);
+    if (ctx->max_wall > 0 && rs_clock_wall() - ctx->wall_start >= ctx->max_wall)
+        return rs_stop(ctx, RS_LIMIT_WALL, "wall time limit of %g seconds reached",
+                       ctx->max_wall);
+    if (ctx->max_cpu > 0 && rs_clock_cpu() >= ctx->max_cpu)
+        return rs_stop(ctx, RS_LIMIT_CPU, "CPU time limit of %g seconds reached", ctx->max_cpu);
+    return RS_OK;
+}
+
+int rs_check(RsCtx *ctx)
 {
     if (ctx->stopped)
         return RS_STOP;
-    ctx->pending += work;
-    if (ctx->pending < 65536 || !ctx->tick)
-        return RS_OK;
     uint64_t w = ctx->pending;
     ctx->pending = 0;
-    if (ctx->tick(ctx->tick_ud, w)) {
+    ctx->step_rem += w;
+    *ctx->steps += ctx->step_rem / 64;
+    ctx->step_rem %= 64;
+    if (check_limits(ctx) != RS_OK)
+        return RS_STOP;
+    if (ctx->tick && ctx->tick(ctx->tick_ud, w)) {
         ctx->stopped = 1;
+        ctx->limit = RS_LIMIT_NONE;
         snprintf(ctx->err, sizeof ctx->err, "stopped");
         return RS_STOP;
     }
     return RS_OK;
+}
+
+int rs_poll(RsCtx *ctx)
+{
+    if (ctx->stopped)
+        return RS_STOP;
+    if (!(ctx->max_wall > 0 || ctx->max_cpu > 0 || ctx->tick))
+        return RS_OK;
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC_COARSE, &ts);
+    double now = (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+    if (now < ctx->next_poll)
+        return RS_OK;
+    ctx->next_poll = now + 0.004;
+    return rs_check(ctx);
+}
+
+int rs_tick_slow(RsCtx *ctx)
+{
+    return rs_check(ctx);
 }

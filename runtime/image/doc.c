@@ -113,6 +113,7 @@ ImgDoc *img_doc_new(RsCtx *ctx, int w, int h)
         return NULL;
     d->w = w;
     d->h = h;
+    d->ctx = ctx;
     rs_palette_default(&d->pal);
     cs_mode_defaults(&d->mode, CS_MODE_RGB);
     ImgLayer *bg = layer_new(ctx, w, h, "background");
@@ -229,6 +230,7 @@ void img_doc_canvas(ImgDoc *d, RsCanvas *c)
         img_doc_mask_canvas(d, l, c);
     else
         rs_canvas_init(c, l->img, l->index, (size_t)d->w, &d->pal);
+    c->work = d->ctx;
 }
 
 void img_doc_set_palette_rgb(ImgDoc *d, int i, const uint8_t rgb[3])

@@ -113,6 +113,8 @@ typedef struct ImgDoc {
     RsPalette pal;      /* the BGI palette */
     int bkcolor;        /* BGI background colour (the palette entry 0 shows it) */
     CsMode mode;        /* colour mode (CS_MODE_RGB initially) */
+    RsCtx *ctx;         /* the context it was made with (borrowed): canvases on it
+                           count their pixels there as work */
 } ImgDoc;
 
 /* {====== Document and layers ======} */
