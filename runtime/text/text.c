@@ -1,6 +1,8 @@
 /* text: FreeType fonts, layout, coverage masks, outline, shadow, BGI adapter. */
 #include "text.h"
 
+#include "core/confine.h"
+
 #include <ft2build.h>
 #include FT_FREETYPE_H
 #include FT_ADVANCES_H
@@ -141,9 +143,18 @@ void txt_fonts_free(RsCtx *ctx, TxtFonts *fonts)
 
 /* {====== Font files ======} */
 
-/* Read a whole regular file into an rs_malloc'd buffer. */
-static unsigned char *read_file(RsCtx *ctx, const char *path, long *size)
+/* Read a whole regular file into an rs_malloc'd buffer. A font file the
+ * caller named (user) is read through the context's file policy
+ * (core/confine.h: looked up, confined); the fonts behind the family names
+ * are the system's and are read where they are. */
+static unsigned char *read_file(RsCtx *ctx, const char *path, long *size, bool user)
 {
+    if (user) {
+        size_t n = 0;
+        unsigned char *buf = rs_read_file(ctx, path, (size_t)TXT_MAX_FILE, "read font file", &n);
+        *size = (long)n;
+        return buf;
+    }
     /* only regular files: opening a FIFO could block, a device never end */
     struct stat sb;
     if (stat(path, &sb) != 0) {
@@ -225,7 +236,7 @@ static void file_free(RsCtx *ctx, TxtFile *tf)
 }
 
 /* The loaded file for path, loading it if needed. */
-static TxtFile *get_file(RsCtx *ctx, TxtFonts *fonts, const char *path)
+static TxtFile *get_file(RsCtx *ctx, TxtFonts *fonts, const char *path, bool user)
 {
     for (int i = 0; i < fonts->nfiles; i++)
         if (strcmp(fonts->files[i]->path, path) == 0)
@@ -239,7 +250,7 @@ static TxtFile *get_file(RsCtx *ctx, TxtFonts *fonts, const char *path)
         return NULL;
     long size = 0;
     tf->path = rs_strdup(ctx, path);
-    tf->data = tf->path ? read_file(ctx, path, &size) : NULL;
+    tf->data = tf->path ? read_file(ctx, path, &size, user) : NULL;
     if (!tf->data || open_face(ctx, fonts, tf, size) != RS_OK) {
         file_free(ctx, tf);
         return NULL;
@@ -388,7 +399,7 @@ TxtFace *txt_font(RsCtx *ctx, TxtFonts *fonts, const char *name)
             return fonts->faces[i];
     if (!is_path(name) && family_path(ctx, fonts, name, key, path, sizeof path, &slant) != RS_OK)
         return NULL;
-    TxtFile *tf = get_file(ctx, fonts, path);
+    TxtFile *tf = get_file(ctx, fonts, path, is_path(name));
     return tf ? add_face(ctx, fonts, k, tf, slant) : NULL;
 }
 

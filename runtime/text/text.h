@@ -41,7 +41,8 @@
  *   triplex-scr -> serif slanted 0.2, complex -> serif, european -> sans-bold,
  *   bold -> sans-bold.
  * A name containing '/' or '.' is a font file path (TrueType, OpenType, or
- * anything FreeType reads; face 0 of a collection).
+ * anything FreeType reads; face 0 of a collection), opened through the
+ * context's file policy (core/confine.h) like every file a run reads.
  */
 #include "core/canvas.h"
 #include "core/rs.h"

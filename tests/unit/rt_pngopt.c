@@ -497,7 +497,7 @@ static void test_bad_paths(RsCtx *ctx)
     CHECK_STR(ctx->err, "cannot write 'no-such-dir/x.png': No such file or directory");
     mkdir("rt_pngopt_dir", 0777);
     CHECK_INT(png_opt_save(ctx, "rt_pngopt_dir", im, NULL, NULL), RS_ERR);
-    CHECK_STR(ctx->err, "cannot write 'rt_pngopt_dir': Is a directory");
+    CHECK_STR(ctx->err, "cannot write 'rt_pngopt_dir': it is a folder");
     rmdir("rt_pngopt_dir");
     CHECK(no_temp_files());
     rs_image_free(ctx, im);

@@ -78,7 +78,7 @@ static void write_file(const char *path, const void *data, size_t n)
 static void test_font_errors(RsCtx *ctx, TxtFonts *f)
 {
     CHECK(txt_font(ctx, f, "no/such.ttf") == NULL);
-    CHECK_STR(ctx->err, "cannot open font file 'no/such.ttf': No such file or directory");
+    CHECK_STR(ctx->err, "cannot read font file 'no/such.ttf': No such file or directory");
     write_file("rt_text_notafont.txt", "hello, I am not a font\n", 23);
     CHECK(txt_font(ctx, f, "rt_text_notafont.txt") == NULL);
     const char *why = "'rt_text_notafont.txt' is not a font file FreeType can read";
@@ -87,7 +87,7 @@ static void test_font_errors(RsCtx *ctx, TxtFonts *f)
     CHECK(txt_font(ctx, f, "rt_text_empty.ttf") == NULL);
     CHECK(strstr(ctx->err, "'rt_text_empty.ttf'") != NULL);
     CHECK(txt_font(ctx, f, ".") == NULL);
-    CHECK_STR(ctx->err, "cannot read font file '.': Is a directory");
+    CHECK_STR(ctx->err, "cannot read font file '.': it names a folder, not a file");
     CHECK(txt_font(ctx, f, "/dev/null") == NULL);
     CHECK_STR(ctx->err, "cannot read font file '/dev/null': not a regular file");
     /* the first 2000 bytes of a real font: refused, or loaded but never crashing */
