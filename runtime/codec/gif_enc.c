@@ -460,11 +460,15 @@ static int gif_pick(GifEnc *e, const GifRect *r, int tidx, bool *with_t)
     bool local = e->mode == GIF_M_LOCAL;
     size_t n = (size_t)r->w * r->h;
     bool forced_t = gif_pixels(e, r, tidx);
+    if (rs_tick(e->ctx, n) != RS_OK)
+        return -1;
     bool any_free = tidx >= 0 && memchr(e->fr, 1, n) != NULL;
     int top_all = gif_top(e->px, NULL, n), top_req = gif_top(e->px, e->fr, n);
     long best = -1;
     int bv = -1;
     for (int v = 0; v < GIF_NV && (v == 0 || any_free); v++) {
+        if (rs_tick(e->ctx, n) != RS_OK) /* each candidate: a pass or two */
+            return -1;
         GifLzwIn in = {e->px, NULL, n, tidx, 0, GIF_LZW_COLOUR};
         bool t = v != GIF_V_OPAQUE || forced_t;
         int top = v == GIF_V_ALL || v == GIF_V_BEST_LOW ? top_req : top_all;
@@ -501,7 +505,7 @@ static int gif_flush(GifEnc *e, int disp, const GifRect *r)
     bool with_t = false;
     int rc = gif_local_maps(e, maps);
     if (rc == RS_OK && gif_pick(e, r, tidx, &with_t) < 0)
-        rc = RS_ERR;
+        rc = e->ctx->stopped ? RS_STOP : RS_ERR;
     if (rc == RS_OK) {
         if (gif_put_gcb(e->gif, gif_disposal_code[disp], e->pdelay, with_t ? tidx : -1) ==
                 GIF_ERROR ||
@@ -729,19 +733,28 @@ static void gif_make_pending(GifEnc *e, const GifRect *r, int delay)
     e->nframes++;
 }
 
+/* One pass over the screen done: counted as work (rs_tick), so a limit of
+ * the run stops a large frame between its passes. */
+static int gif_pass(GifEnc *e)
+{
+    return rs_tick(e->ctx, e->npx) != RS_OK ? (e->failed = true, RS_STOP) : RS_OK;
+}
+
 /* Encode the normalized frame in e->src. */
 static int gif_encode(GifEnc *e, int delay)
 {
     int rc = gif_target(e);
-    if (rc != RS_OK)
+    if (rc != RS_OK || (rc = gif_pass(e)) != RS_OK)
         return rc;
     GifRect r = {0, 0, e->w, e->h};
     if (e->pending) {
         GifDisp d[GIF_ND];
         GifRect wr;
         gif_eval(e, d);
+        if ((rc = gif_pass(e)) != RS_OK)
+            return rc;
         int disp = gif_choose(e, d, &wr);
-        if (gif_flush(e, disp, &wr) != RS_OK)
+        if (gif_flush(e, disp, &wr) != RS_OK || gif_pass(e) != RS_OK)
             return RS_ERR;
         gif_dispose(e, disp, &wr);
         r = gif_diff_box(e->cur, e->before, e->w, e->h);
@@ -786,17 +799,28 @@ static int gif_spill_frame(GifEnc *e, int delay)
         r = gif_diff_box(e->src, e->src_prev, e->w, e->h);
     int32_t hdr[5] = {delay, r.x, r.y, r.w, r.h};
     bool ok = fwrite(hdr, sizeof hdr, 1, e->spill) == 1;
-    for (int y = r.y; ok && y < r.y + r.h; y++)
+    for (int y = r.y; ok && y < r.y + r.h; y++) {
         ok = fwrite(e->src + (size_t)y * e->w + r.x, 4, (size_t)r.w, e->spill) == (size_t)r.w;
+        if (rs_tick(e->ctx, (uint64_t)r.w) != RS_OK)
+            return e->failed = true, RS_STOP;
+    }
     if (!ok) {
         e->failed = true;
         return rs_fail(e->ctx, "cannot write '%s': temporary file: write failed", e->path);
     }
     if (e->local_fits && !gif_fits_local(e, &r))
         e->local_fits = false;
+    if (rs_tick(e->ctx, e->npx) != RS_OK)
+        return e->failed = true, RS_STOP;
     for (size_t i = 0; i < e->npx && !e->any_trans; i++)
         e->any_trans = e->src[i] == 0;
-    int rc = qz_hist_add_pixels(e->ctx, e->hist, (const uint8_t *)e->src, e->npx);
+    int rc = RS_OK;
+    for (int y = 0; rc == RS_OK && y < e->h; y++) {
+        rc = qz_hist_add_pixels(e->ctx, e->hist, (const uint8_t *)(e->src + (size_t)y * e->w),
+                                (size_t)e->w);
+        if (rc == RS_OK && rs_tick(e->ctx, (uint64_t)e->w) != RS_OK)
+            rc = RS_STOP;
+    }
     if (rc != RS_OK)
         return e->failed = true, rc;
     gif_swap32(&e->src, &e->src_prev);
@@ -899,8 +923,8 @@ static int gif_collect_needs(GifEnc *e, FILE *f, uint32_t *pen)
         GifRect r;
         GifNeed nd;
         memcpy(e->src, e->src_prev, e->npx * 4);
-        if (gif_spill_read(e, &delay, &r) != RS_OK)
-            return RS_ERR;
+        if (gif_pass(e) != RS_OK || gif_spill_read(e, &delay, &r) != RS_OK || gif_pass(e) != RS_OK)
+            return e->ctx->stopped ? RS_STOP : RS_ERR;
         if (k > 0) {
             int rc = gif_frame_needs(e, &r, nd.need);
             if (rc != RS_OK)
@@ -1013,8 +1037,8 @@ static int gif_replay(GifEnc *e)
         int delay = 0;
         GifRect r;
         memcpy(e->src, e->src_prev, e->npx * 4);
-        if (gif_spill_read(e, &delay, &r) != RS_OK)
-            return RS_ERR;
+        if (gif_pass(e) != RS_OK || gif_spill_read(e, &delay, &r) != RS_OK || gif_pass(e) != RS_OK)
+            return e->ctx->stopped ? RS_STOP : RS_ERR;
         if ((rc = gif_encode(e, delay)) != RS_OK)
             return e->failed = true, rc;
     }
@@ -1071,14 +1095,16 @@ static int gif_alloc(GifEnc *e)
     size_t n4;
     if (!rs_mul2(e->npx, 4, &n4))
         return rs_fail(e->ctx, "out of memory");
+    /* clearing a buffer is a pass over the screen: counted (a huge screen
+     * may reach a limit before its first frame) */
     uint32_t **b32[] = {&e->src, &e->src_prev, &e->cur, &e->after, &e->before};
     for (size_t i = 0; i < sizeof b32 / sizeof b32[0]; i++)
-        if (!(*b32[i] = rs_calloc(e->ctx, e->npx, 4)))
-            return RS_ERR;
+        if (!(*b32[i] = rs_calloc(e->ctx, e->npx, 4)) || rs_tick(e->ctx, e->npx) != RS_OK)
+            return e->ctx->stopped ? RS_STOP : RS_ERR;
     uint8_t **b8[] = {&e->idx_cur, &e->idx_prev, &e->keep, &e->px, &e->fr, &e->px2, &e->fr2};
     for (size_t i = 0; i < sizeof b8 / sizeof b8[0]; i++)
-        if (!(*b8[i] = rs_calloc(e->ctx, e->npx, 1)))
-            return RS_ERR;
+        if (!(*b8[i] = rs_calloc(e->ctx, e->npx, 1)) || rs_tick(e->ctx, e->npx / 4) != RS_OK)
+            return e->ctx->stopped ? RS_STOP : RS_ERR;
     if (!(e->plocal = rs_calloc(e->ctx, 1, sizeof(GifLocal))) ||
         !(e->clocal = rs_calloc(e->ctx, 1, sizeof(GifLocal))) || !(e->lzw = gif_lzw_new(e->ctx, e->npx)))
         return RS_ERR;
@@ -1176,7 +1202,9 @@ int gif_enc_add_frame(GifEnc *e, const RsImage *frame, int delay_cs)
                        delay_cs);
     gif_normalize(frame, e->src);
     e->nadded++;
-    int rc;
+    int rc = gif_pass(e);
+    if (rc != RS_OK)
+        return gif_failed(e);
     if (e->spill)
         rc = gif_spill_frame(e, delay_cs);
     else if ((rc = e->nadded == 1 ? gif_start(e) : RS_OK) == RS_OK)

@@ -181,6 +181,8 @@ int gif_lzw_encode(RsCtx *ctx, GifLzw *z, const GifLzwIn *in, const uint8_t **ou
     bool use_free = free && mode != GIF_LZW_COLOUR;
     int cur = use_free && free[0] ? alt : px[0];
     for (size_t i = 1; i < n; i++) {
+        if ((i & 0xFFFF) == 0 && rs_tick(ctx, 0x10000) != RS_OK)
+            return RS_STOP; /* a limit of the run: long frames stop part way */
         bool f = use_free && free[i];
         int v = f && mode == GIF_LZW_ALT ? alt : px[i];
         size_t slot = 0;

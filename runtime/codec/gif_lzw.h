@@ -54,7 +54,8 @@ void gif_lzw_free(RsCtx *ctx, GifLzw *z);
 
 /* Compress in. On success *out and *len receive the framed data
  * (sub-blocks, without the final empty block), owned by z and valid until
- * the next call. Returns RS_OK or RS_ERR ("out of memory"). */
+ * the next call. Returns RS_OK, RS_ERR ("out of memory") or RS_STOP (a
+ * limit of the run, seen through rs_tick every 65536 pixels). */
 int gif_lzw_encode(RsCtx *ctx, GifLzw *z, const GifLzwIn *in, const uint8_t **out, size_t *len);
 
 #endif

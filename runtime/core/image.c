@@ -38,7 +38,14 @@ RsImage *rs_image_new(RsCtx *ctx, int w, int h, const uint8_t *rgba)
         return NULL;
     }
     static const uint8_t clear[4] = {0, 0, 0, 0};
-    rs_image_fill(im, rgba ? rgba : clear);
+    uint32_t v;
+    memcpy(&v, rgba ? rgba : clear, 4);
+    for (int y = 0; y < h; y++) {
+        uint8_t *row = rs_px(im, 0, y);
+        for (int x = 0; x < w; x++)
+            memcpy(row + 4 * x, &v, 4);
+    }
+    rs_count(ctx, (uint64_t)w * (uint64_t)h); /* the first touch of its pages is work */
     return im;
 }
 
@@ -62,6 +69,7 @@ RsImage *rs_image_clone(RsCtx *ctx, const RsImage *im)
         return NULL;
     for (int y = 0; y < im->h; y++)
         memcpy(rs_px(c, 0, y), rs_px(im, 0, y), (size_t)im->w * 4);
+    rs_count(ctx, (uint64_t)im->w * (uint64_t)im->h);
     return c;
 }
 

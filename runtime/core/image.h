@@ -40,13 +40,15 @@ static inline uint8_t *rs_px(const RsImage *im, int x, int y)
 int rs_image_check_size(RsCtx *ctx, long w, long h, int max_side, size_t max_bytes);
 
 /* New w x h image filled with `rgba` (4 bytes, NULL = transparent black).
- * Checks the hard ceilings. NULL on failure (ctx->err says why). */
+ * Checks the hard ceilings; filling counts one unit of work per pixel
+ * (rs_count: seen by the next check of the limits). NULL on failure
+ * (ctx->err says why). */
 RsImage *rs_image_new(RsCtx *ctx, int w, int h, const uint8_t *rgba);
 
 /* Non-owning view of the rectangle (x, y, w, h), which must lie inside im. */
 RsImage *rs_image_view(RsCtx *ctx, const RsImage *im, int x, int y, int w, int h);
 
-/* Deep copy (owning, tightly packed). */
+/* Deep copy (owning, tightly packed), counted as work like rs_image_new. */
 RsImage *rs_image_clone(RsCtx *ctx, const RsImage *im);
 
 /* Free an image or view; NULL is allowed. */

@@ -123,6 +123,19 @@ int rs_fail(RsCtx *ctx, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(ctx->err, sizeof ctx->err, fmt, ap);
     va_end(ap);
+    if (!ctx->stopped)
+        ctx->limit = RS_LIMIT_NONE;
+    return RS_ERR;
+}
+
+int rs_fail_limit(RsCtx *ctx, RsLimit limit, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(ctx->err, sizeof ctx->err, fmt, ap);
+    va_end(ap);
+    if (!ctx->stopped)
+        ctx->limit = limit;
     return RS_ERR;
 }
 

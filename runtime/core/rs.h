@@ -103,10 +103,19 @@ int rs_mul3(size_t a, size_t b, size_t c, size_t *out);
 
 /* {====== Errors and work ======} */
 
-/* Format a reason into ctx->err and return RS_ERR. */
+/* Format a reason into ctx->err and return RS_ERR (ctx->limit is cleared
+ * unless the run has stopped). */
 int rs_fail(RsCtx *ctx, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* The same for a request past a fixed limit (layers, frames, ...) that the
+ * run survives: RS_ERR with ctx->limit set to `limit`. */
+int rs_fail_limit(RsCtx *ctx, RsLimit limit, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
 #endif
     ;
 
@@ -126,6 +135,13 @@ static inline int rs_tick(RsCtx *ctx, uint64_t work)
     if (ctx->pending < RS_TICK_QUANTUM && !ctx->stopped)
         return RS_OK;
     return rs_tick_slow(ctx);
+}
+
+/* Count work that cannot stop part way (an allocation): the next rs_tick
+ * or rs_check sees it. */
+static inline void rs_count(RsCtx *ctx, uint64_t work)
+{
+    ctx->pending += work;
 }
 
 /* Charge the pending work and check every limit now. RS_OK or RS_STOP. */

@@ -74,9 +74,13 @@ static int insert_at(RsCtx *ctx, ImgDoc *d, ImgLayer *l, int at)
     return RS_OK;
 }
 
-/* A new layer name must be non-empty and not taken. */
+/* A new layer needs room under IMG_MAX_LAYERS and a name that is
+ * non-empty and not taken. */
 static int check_new_name(RsCtx *ctx, const ImgDoc *d, const char *name)
 {
+    if (d->nlayers >= IMG_MAX_LAYERS)
+        return rs_fail_limit(ctx, RS_LIMIT_LAYERS, "the document has %d layers, the most it may "
+                             "have", IMG_MAX_LAYERS);
     if (!name || !*name)
         return rs_fail(ctx, "a layer name must not be empty");
     if (img_doc_find(d, name) >= 0)

@@ -104,6 +104,10 @@ typedef struct ImgLayer {
     ImgStyle styles[IMG_STYLE_COUNT]; /* layer effects, indexed by ImgStyleKind */
 } ImgLayer;
 
+/* The most layers a document may have (a fixed limit: past it, adding one
+ * fails with ctx->limit RS_LIMIT_LAYERS). */
+#define IMG_MAX_LAYERS 1000
+
 typedef struct ImgDoc {
     int w, h;           /* size of every layer */
     ImgLayer **layers;  /* bottom first */

@@ -514,12 +514,16 @@ static int box_passes(RsCtx *ctx, int32_t *buf, int w, int h, const int sizes[3]
         int r = (sizes[pass] - 1) / 2;
         if (r <= 0)
             continue;
-        for (int y = 0; y < h; y++)
+        for (int y = 0; y < h; y++) {
             box_line(buf + (size_t)y * (size_t)w, 1, w, r, extend, tmp);
-        for (int x = 0; x < w; x++)
+            if (rs_tick(ctx, (uint64_t)w) != RS_OK)
+                return RS_STOP;
+        }
+        for (int x = 0; x < w; x++) {
             box_line(buf + x, (size_t)w, h, r, extend, tmp);
-        if (rs_tick(ctx, (uint64_t)w * (uint64_t)h) != RS_OK)
-            return RS_STOP;
+            if (rs_tick(ctx, (uint64_t)h) != RS_OK)
+                return RS_STOP;
+        }
     }
     return RS_OK;
 }

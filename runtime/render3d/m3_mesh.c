@@ -101,6 +101,19 @@ static int too_many_faces(RsCtx *ctx, const char *who, long long nf)
     return 1;
 }
 
+/* Finish a generated mesh and count its faces and vertices as work; NULL
+ * (the mesh freed) when a limit of the run was reached. */
+static M3Mesh *mesh_done(RsCtx *ctx, M3Mesh *m)
+{
+    m3_mesh_finish(m);
+    if (rs_tick(ctx, (uint64_t)m->nfaces + (uint64_t)m->nverts) != RS_OK ||
+        rs_poll(ctx) != RS_OK) {
+        m3_mesh_free(ctx, m);
+        return NULL;
+    }
+    return m;
+}
+
 /* Set face f to the n indices given; fstart[f] must be set. */
 static void set_face(M3Mesh *m, int f, int n, const int *idx)
 {
@@ -124,8 +137,7 @@ M3Mesh *m3_box(RsCtx *ctx, double w, double h, double d)
                                     {0, 1, 5, 4}, {4, 5, 7, 6}, {1, 0, 2, 3}};
     for (int f = 0; f < 6; f++)
         set_face(m, f, 4, faces[f]);
-    m3_mesh_finish(m);
-    return m;
+    return mesh_done(ctx, m);
 }
 
 M3Mesh *m3_cube(RsCtx *ctx, double s)
@@ -164,8 +176,7 @@ static M3Mesh *apex_solid(RsCtx *ctx, int n, double r, double yb, double ya)
     for (int k = 0; k < n; k++)
         m->fidx[m->fstart[n] + k] = up ? n - 1 - k : k;
     m->fstart[n + 1] = m->fstart[n] + n;
-    m3_mesh_finish(m);
-    return m;
+    return mesh_done(ctx, m);
 }
 
 /* Two n-gons (radius r1 at y = -h/2, r2 at +h/2) joined by quads. */
@@ -191,8 +202,7 @@ static M3Mesh *ring_solid(RsCtx *ctx, int n, double r1, double r2, double h, int
     for (int k = 0; k < n; k++)
         top[k] = n + k;
     m->fstart[n + 2] = m->fstart[n + 1] + n;
-    m3_mesh_finish(m);
-    return m;
+    return mesh_done(ctx, m);
 }
 
 M3Mesh *m3_frustum(RsCtx *ctx, double r1, double r2, double h, int segments)
@@ -278,6 +288,10 @@ M3Mesh *m3_sphere(RsCtx *ctx, double r, int segments, int rings)
         return NULL;
     m->v[0] = m3_vec3(0, r, 0);
     for (int i = 1; i < rings; i++) {
+        if (rs_poll(ctx) != RS_OK) {
+            m3_mesh_free(ctx, m);
+            return NULL;
+        }
         double phi = 180.0 * i / rings; /* from the north pole */
         for (int k = 0; k < segments; k++)
             m->v[1 + (i - 1) * segments + k] =
@@ -285,8 +299,7 @@ M3Mesh *m3_sphere(RsCtx *ctx, double r, int segments, int rings)
     }
     m->v[nv - 1] = m3_vec3(0, -r, 0);
     sphere_faces(m, segments, rings);
-    m3_mesh_finish(m);
-    return m;
+    return mesh_done(ctx, m);
 }
 
 M3Mesh *m3_torus(RsCtx *ctx, double R, double r, int segments, int rings)
@@ -301,6 +314,10 @@ M3Mesh *m3_torus(RsCtx *ctx, double R, double r, int segments, int rings)
     if (!m)
         return NULL;
     for (int k = 0; k < segments; k++) {
+        if (rs_poll(ctx) != RS_OK) {
+            m3_mesh_free(ctx, m);
+            return NULL;
+        }
         double th = 360.0 * k / segments;
         M3Vec3 u = m3_vec3(m3_sin_deg(th), 0, m3_cos_deg(th)); /* outward from the axis */
         for (int j = 0; j < rings; j++) {
@@ -314,8 +331,7 @@ M3Mesh *m3_torus(RsCtx *ctx, double R, double r, int segments, int rings)
             int q[4] = {k * rings + j, k1 * rings + j, k1 * rings + j1, k * rings + j1};
             set_face(m, k * rings + j, 4, q);
         }
-    m3_mesh_finish(m);
-    return m;
+    return mesh_done(ctx, m);
 }
 
 M3Mesh *m3_grid(RsCtx *ctx, double w, double d, int nx, int nz)
@@ -328,17 +344,21 @@ M3Mesh *m3_grid(RsCtx *ctx, double w, double d, int nx, int nz)
     M3Mesh *m = m3_mesh_alloc(ctx, nv, nf, (size_t)nf * 4);
     if (!m)
         return NULL;
-    for (int i = 0; i <= nx; i++)
+    for (int i = 0; i <= nx; i++) {
+        if (rs_poll(ctx) != RS_OK) {
+            m3_mesh_free(ctx, m);
+            return NULL;
+        }
         for (int j = 0; j <= nz; j++)
             m->v[i * (nz + 1) + j] = m3_vec3(-w / 2 + w * i / nx, 0, -d / 2 + d * j / nz);
+    }
     for (int i = 0; i < nx; i++)
         for (int j = 0; j < nz; j++) {
             int a = i * (nz + 1) + j, b = a + nz + 1;
             int q[4] = {a, a + 1, b + 1, b}; /* counter-clockwise seen from +y */
             set_face(m, i * nz + j, 4, q);
         }
-    m3_mesh_finish(m);
-    return m;
+    return mesh_done(ctx, m);
 }
 
 M3Mesh *m3_plane(RsCtx *ctx, double w, double d)
@@ -402,8 +422,7 @@ M3Mesh *m3_mesh_new(RsCtx *ctx, const M3Vec3 *v, int nverts, const int *idx,
     memcpy(m->fidx, idx, ni * sizeof *idx);
     for (int f = 0; f < nfaces; f++)
         m->fstart[f + 1] = m->fstart[f] + fcount[f];
-    m3_mesh_finish(m);
-    return m;
+    return mesh_done(ctx, m);
 }
 
 M3Mesh *m3_mesh_clone(RsCtx *ctx, const M3Mesh *src)

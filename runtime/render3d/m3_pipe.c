@@ -75,6 +75,8 @@ static int solid_vertices(M3R *r, Front *f, const M3Solid *s, int si, bool world
         return RS_ERR;
     M3Mat4 pvm = m3_mul(&r->pv, &s->model);
     for (int i = 0; i < m->nverts; i++) {
+        if ((i & 4095) == 4095 && rs_poll(r->ctx) != RS_OK)
+            return RS_STOP;
         M3Vec4 p = {m->v[i].x, m->v[i].y, m->v[i].z, 1.0};
         M3Vec4 c = m3_apply4(&pvm, p);
         if (!(isfinite(c.x) && isfinite(c.y) && isfinite(c.z) && isfinite(c.w)))
@@ -171,8 +173,9 @@ static int do_solid(M3R *r, Front *f, const M3Solid *s, int si, const M3RenderOp
                     M3WList *bsp)
 {
     bool world = o->backface || o->shading == M3_SHADE_FLAT || bsp;
-    if (solid_vertices(r, f, s, si, world) != RS_OK)
-        return RS_ERR;
+    int vrc = solid_vertices(r, f, s, si, world);
+    if (vrc != RS_OK)
+        return vrc;
     /* a mirroring transform turns counter-clockwise faces clockwise */
     double dsign = m3_det(&s->model) < 0 ? -1.0 : 1.0;
     for (int face = 0; face < s->mesh->nfaces; face++) {
