@@ -74,6 +74,13 @@ add_library(gfx_interp STATIC ${GFX_INTERP_SRC})
 target_include_directories(gfx_interp PUBLIC ${CMAKE_SOURCE_DIR}/interp)
 target_compile_options(gfx_interp PRIVATE ${GFX_WARN})
 target_compile_definitions(gfx_interp PRIVATE GFX_VERSION="${PROJECT_VERSION}")
+# The sample images every script may load by name (load("coffee.png")): the
+# installed data folder, else (in a build tree) the source tree's copy;
+# $GFX_SAMPLES overrides both.
+include(GNUInstallDirs)
+target_compile_definitions(gfx_interp PRIVATE
+  GFX_SAMPLES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/gfxlab/samples"
+  GFX_SOURCE_SAMPLES="${CMAKE_SOURCE_DIR}/examples/data")
 target_link_libraries(gfx_interp PUBLIC gfx_grammar gfx_runtime Threads::Threads)
 if(EDIT_LIBRARY AND EDIT_INCLUDE_DIR)
   target_compile_definitions(gfx_interp PRIVATE GFX_HAVE_EDITLINE=1)

@@ -634,6 +634,7 @@ Value bi_call(Interp *I, const Builtin *bi, const Ast *call, Value *args, const 
     place_args(I, sp, &a, args, nodes, nargs);
     fill_and_check(I, sp, &a);
     Value r = bi->fn(I, &a);
+    interp_poll(I); /* a builtin that ran long (or stopped) ends the run here */
     I->cur_call = old_call;
     I->cur_bi = old_bi;
     return r;

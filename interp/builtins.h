@@ -89,8 +89,8 @@ Value bi_3d_show_depth(Interp *I, BiArgs *a);
 /* save(path, ...) dispatches on the extension to these (bi_io.c, bi_anim.c):
  * a is save()'s arguments (see its signature in bi_canvas.c), full the path
  * already resolved against the output directory. They raise on error. */
-void bi_io_save_png(Interp *I, BiArgs *a, const char *full);
-void bi_anim_save_gif(Interp *I, BiArgs *a, const char *full);
+void bi_io_save_png(Interp *I, BiArgs *a, const char *path);
+void bi_anim_save_gif(Interp *I, BiArgs *a, const char *path);
 
 /* {====== Registry ======} */
 
@@ -177,7 +177,8 @@ Value bi_from_bgi(Interp *I, BgiColor c);
  * status (EV_NORMAL, EV_BREAK, EV_CONTINUE, EV_RETURN). */
 int bi_run_block(Interp *I, BiArgs *a);
 
-/* Write the composite of the document to a resolved path as PNG. */
+/* Write the composite of the document as PNG (path: a name for the file
+ * policy of I->rs). */
 int bi_save_png(Interp *I, const char *path);
 
 /* Field access v.name (points, colours, natives). */
@@ -189,9 +190,27 @@ void bi_suggest_names(Interp *I, void (*fn)(void *, const char *), void *ud);
 /* Readable form of a native value (images etc.). */
 void bi_format_native(StrBuf *b, Value v);
 
-/* Resolve a relative path for reading (script dir) or writing (out dir)
- * into buf. */
-void bi_path_in(Interp *I, const char *path, char *buf, size_t cap);
-void bi_path_out(Interp *I, const char *path, char *buf, size_t cap);
+/* The file name in argument i (a string), checked: not empty, no NUL or
+ * control characters, and in the sandbox relative and without "..".
+ * Raises otherwise (verb words the I/O error: "read", "write", ...). The
+ * name goes to the runtime as it is: its file policy (core/confine.h)
+ * finds a file to read in the output folder, the script's folder or the
+ * sample images, and puts a file written in the output folder. */
+const char *bi_path_arg(Interp *I, BiArgs *a, int i, const char *verb);
+
+/* Why a string cannot be a file name (it holds a NUL or a control
+ * character), or NULL. */
+const char *bi_name_flaw(const ObjStr *s);
+
+/* The whole file named by argument i (at most max bytes), rs_malloc'd
+ * (free it with rs_free(&I->rs, p) before raising anything); *n gets its
+ * size. Raises a located I/O error (74) naming the builtin. */
+unsigned char *bi_read_arg(Interp *I, BiArgs *a, int i, size_t max, const char *verb,
+                           size_t *n);
+
+/* Raise the runtime's failure to read or write a file (I->rs.err) at `at`:
+ * a reached limit as the limit, out of memory as 70, anything else as an
+ * I/O error (74) prefixed with the builtin's name. */
+_Noreturn void bi_io_fail(Interp *I, const Ast *at);
 
 #endif

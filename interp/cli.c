@@ -1,5 +1,6 @@
 /* cli: the gfxlab command line: options, running, the implicit output file
  * (see cli.h; the REPL is in repl.c, the JSON report in report.c). */
+#define _GNU_SOURCE /* fopencookie */
 #include "cli.h"
 
 #include "builtins/anim/bi_anim.h"
@@ -11,6 +12,7 @@
 #include <errno.h>
 #include <math.h>
 #include <pthread.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -31,17 +33,27 @@ static const char usage_text[] =
     "                      keeps this value (VALUE: number, true/false, #colour or text)\n"
     "  --check             parse and resolve only; report the first error\n"
     "  -i, --repl          the interactive prompt even when input is not a terminal\n"
-    "  --sandbox           for graders: files are read only inside the script's folder\n"
-    "                      and written only inside the output folder (relative paths,\n"
-    "                      no '..', no links out); default time limit 10 s\n"
-    "  --report FILE       write a JSON summary of the run (status, error, outputs)\n"
-    "  --frame N           render only frame N of a timeline, as a PNG\n"
-    "  --max-steps N       stop after N steps (default 100000000)\n"
-    "  --max-depth N       at most N nested calls (default 1000, at most 100000)\n"
-    "  --max-time SECONDS  stop after this much wall time (default: no limit)\n"
-    "  --max-memory MIB    memory limit (default 2048)\n"
+    "  --sandbox           for graders: files are read only inside the output folder,\n"
+    "                      the script's folder and the sample images, and written only\n"
+    "                      inside the output folder (relative names, no '..', no links);\n"
+    "                      lower default limits (marked [sandbox] below)\n"
+    "  --report FILE       run supervised and write a JSON report of the run (status,\n"
+    "                      error, limits, every file written, stdout), whatever happens\n"
+    "  --frame N           render only frame N of a timeline, as a PNG (the script's own\n"
+    "                      saves write nothing)\n"
+    "limits (a run that reaches one stops with exit status 70):\n"
+    "  --max-cpu SECONDS   CPU time of the run (default: none; [sandbox] 10)\n"
+    "  --max-time SECONDS  wall time (default: none; [sandbox] 10 times the CPU limit)\n"
+    "  --max-steps N       steps (default 100000000)\n"
+    "  --max-depth N       nested calls (default 1000, at most 100000)\n"
+    "  --max-memory MIB    memory (default 2048; [sandbox] 256)\n"
     "  --max-side N        largest canvas or image side (default and maximum 16384)\n"
     "  --max-pixels MIB    largest canvas or image in MiB of RGBA (default and maximum 256)\n"
+    "  --max-stdout BYTES  printed output kept; more is dropped, not an error\n"
+    "                      (default: all; [sandbox] and --report: 1048576)\n"
+    "  --max-files N       files the run may write (default: any; [sandbox] 256)\n"
+    "  --max-file-mib MIB  their total size (default: any; [sandbox] 64)\n"
+    "other:\n"
     "  --list-builtins     list every builtin function (--markdown for docs/builtins.md)\n"
     "  -q, --quiet         no notes on standard error\n"
     "  -h, --help          this help\n"
@@ -65,11 +77,11 @@ static bool parse_number(const char *s, double lo, double hi, double *out)
     return true;
 }
 
-static int bad_usage(const char *fmt, const char *arg)
+/* Say what is wrong with the command line (kept for the report). */
+static int bad_usage(Options *o, const char *fmt, const char *arg)
 {
-    fprintf(stderr, "gfxlab: ");
-    fprintf(stderr, fmt, arg);
-    fprintf(stderr, "\n(try 'gfxlab --help')\n");
+    snprintf(o->usage, sizeof o->usage, fmt, arg);
+    fprintf(stderr, "gfxlab: %s\n(try 'gfxlab --help')\n", o->usage);
     return EXIT_USAGE;
 }
 
@@ -77,24 +89,33 @@ static int bad_usage(const char *fmt, const char *arg)
 static int parse_limit(Options *o, const char *opt, const char *val)
 {
     double d;
+    Limits *l = &o->lim;
     if (!val)
-        return bad_usage("option %s needs a value", opt);
+        return bad_usage(o, "option %s needs a value", opt);
     if (strcmp(opt, "--max-steps") == 0 && parse_number(val, 1, 1e18, &d))
-        o->lim.max_steps = (uint64_t)d;
+        l->max_steps = (uint64_t)d;
     else if (strcmp(opt, "--max-depth") == 0 && parse_number(val, 1, GFX_MAX_DEPTH, &d))
-        o->lim.max_depth = (int)d;
+        l->max_depth = (int)d;
     else if (strcmp(opt, "--max-time") == 0 && parse_number(val, 0.001, 1e9, &d))
-        o->lim.max_seconds = d;
+        l->max_seconds = d;
+    else if (strcmp(opt, "--max-cpu") == 0 && parse_number(val, 0.001, 1e9, &d))
+        l->max_cpu = d;
     else if (strcmp(opt, "--max-memory") == 0 && parse_number(val, 1, 1 << 20, &d))
-        o->lim.max_memory = (size_t)d << 20;
+        l->max_memory = (size_t)d << 20;
     else if (strcmp(opt, "--max-side") == 0 && parse_number(val, 1, RS_MAX_SIDE, &d))
-        o->lim.max_side = (int)d;
+        l->max_side = (int)d;
     else if (strcmp(opt, "--max-pixels") == 0 && parse_number(val, 1, 256, &d))
-        o->lim.max_pixel_bytes = (size_t)d << 20;
+        l->max_pixel_bytes = (size_t)d << 20;
+    else if (strcmp(opt, "--max-stdout") == 0 && parse_number(val, 1, 1e18, &d))
+        l->max_stdout = (uint64_t)d;
+    else if (strcmp(opt, "--max-files") == 0 && parse_number(val, 1, 1e9, &d))
+        l->max_files = (long)d;
+    else if (strcmp(opt, "--max-file-mib") == 0 && parse_number(val, 1.0 / (1 << 20), 1 << 24, &d))
+        l->max_file_bytes = (uint64_t)(d * (1 << 20) + 0.5);
     else if (strcmp(opt, "--frame") == 0 && parse_number(val, 0, 1e9, &d))
         o->frame = (long)d;
     else
-        return bad_usage("bad value for option: %s", opt);
+        return bad_usage(o, "bad value for option: %s", opt);
     return 0;
 }
 
@@ -102,9 +123,9 @@ static int parse_define(Options *o, const char *arg)
 {
     const char *eq = arg ? strchr(arg, '=') : NULL;
     if (!arg || !eq || eq == arg)
-        return bad_usage("-D needs NAME=VALUE, got '%s'", arg ? arg : "");
+        return bad_usage(o, "-D needs NAME=VALUE, got '%s'", arg ? arg : "");
     if (o->ndefs == 64)
-        return bad_usage("too many -D options%s", "");
+        return bad_usage(o, "too many -D options%s", "");
     o->defs[o->ndefs].name = arg;
     o->defs[o->ndefs].value = eq + 1;
     o->ndefs++;
@@ -117,15 +138,15 @@ static int parse_option(Options *o, int argc, char **argv, int *i)
     const char *next = *i + 1 < argc ? argv[*i + 1] : NULL;
     if (strcmp(a, "-e") == 0) {
         if (!next)
-            return bad_usage("option %s needs code", a);
+            return bad_usage(o, "option %s needs code", a);
         o->code = next;
     } else if (strcmp(a, "-o") == 0 || strcmp(a, "--out") == 0) {
         if (!next)
-            return bad_usage("option %s needs a directory", a);
+            return bad_usage(o, "option %s needs a directory", a);
         o->out_dir = next;
     } else if (strcmp(a, "--report") == 0) {
         if (!next)
-            return bad_usage("option %s needs a file name", a);
+            return bad_usage(o, "option %s needs a file name", a);
         o->report = next;
     } else if (strcmp(a, "-D") == 0) {
         int rc = parse_define(o, next);
@@ -138,15 +159,14 @@ static int parse_option(Options *o, int argc, char **argv, int *i)
         if (rc)
             return rc;
     } else {
-        return bad_usage("unknown option '%s'", a);
+        return bad_usage(o, "unknown option '%s'", a);
     }
     (*i)++;
     return 0;
 }
 
-static int parse_flag(Options *o, const char *a, bool *handled)
+static bool parse_flag(Options *o, const char *a)
 {
-    *handled = true;
     if (strcmp(a, "--list-builtins") == 0)
         o->list_builtins = true;
     else if (strcmp(a, "--markdown") == 0)
@@ -160,19 +180,33 @@ static int parse_flag(Options *o, const char *a, bool *handled)
     else if (strcmp(a, "--sandbox") == 0)
         o->sandbox = true;
     else
-        *handled = false;
-    return 0;
+        return false;
+    return true;
+}
+
+/* The report's file name, looked for before parsing, so that a usage error
+ * later on the command line still gets its report. */
+static const char *find_report(int argc, char **argv)
+{
+    const char *r = NULL;
+    for (int i = 1; i + 1 < argc; i++)
+        if (strcmp(argv[i], "--report") == 0)
+            r = argv[++i];
+        else if (strcmp(argv[i], "-e") == 0 || strcmp(argv[i], "-o") == 0 ||
+                 strcmp(argv[i], "--out") == 0 || strcmp(argv[i], "-D") == 0)
+            i++; /* their values are not options */
+    return r;
 }
 
 static int parse_args(Options *o, int argc, char **argv)
 {
     memset(o, 0, sizeof *o);
     o->frame = -1;
+    o->result_fd = -1;
+    o->report = find_report(argc, argv);
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
-        bool handled;
-        parse_flag(o, a, &handled);
-        if (handled)
+        if (parse_flag(o, a))
             continue;
         if (a[0] == '-' && a[1] != 0) {
             int rc = parse_option(o, argc, argv, &i);
@@ -181,12 +215,31 @@ static int parse_args(Options *o, int argc, char **argv)
         } else if (!o->script) {
             o->script = a;
         } else {
-            return bad_usage("more than one script given ('%s')", a);
+            return bad_usage(o, "more than one script given ('%s')", a);
         }
     }
     if (o->script && o->code)
-        return bad_usage("give either a script file or -e CODE, not both%s", "");
+        return bad_usage(o, "give either a script file or -e CODE, not both%s", "");
     return 0;
+}
+
+void cli_resolve_limits(Options *o)
+{
+    Limits *l = &o->lim;
+    if (o->sandbox) {
+        if (l->max_cpu <= 0)
+            l->max_cpu = 10;
+        if (l->max_seconds <= 0)
+            l->max_seconds = 10 * l->max_cpu;
+        if (!l->max_memory)
+            l->max_memory = (size_t)256 << 20;
+        if (!l->max_files)
+            l->max_files = 256;
+        if (!l->max_file_bytes)
+            l->max_file_bytes = (uint64_t)64 << 20;
+    }
+    if (!l->max_stdout && (o->sandbox || o->report))
+        l->max_stdout = 1048576;
 }
 
 /* {====== Running ======} */
@@ -219,6 +272,29 @@ static char *read_all(FILE *f, size_t *len)
     if (buf)
         *len = n;
     return buf;
+}
+
+/* An error outside the script (no location): printed, and kept as the
+ * run's error for the report. Returns code. */
+static int run_error(Interp *I, int code, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+static int run_error(Interp *I, int code, const char *fmt, ...)
+{
+    char msg[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    if (I) {
+        memset(&I->err, 0, sizeof I->err);
+        I->err.code = code;
+        snprintf(I->err.msg, sizeof I->err.msg, "%s", msg);
+    }
+    diag_plain(stderr, "%s", msg);
+    return code;
 }
 
 /* The value of -D NAME=VALUE: a number, true/false/nil, a #colour or text. */
@@ -263,7 +339,13 @@ static int make_dir(const char *dir)
     if (mkdir(path, 0777) != 0 && errno != EEXIST)
         return -1;
     struct stat st;
-    return stat(path, &st) == 0 && S_ISDIR(st.st_mode) ? 0 : -1;
+    if (stat(path, &st) != 0)
+        return -1;
+    if (!S_ISDIR(st.st_mode)) {
+        errno = ENOTDIR;
+        return -1;
+    }
+    return 0;
 }
 
 /* Directory part of a path ("" for a bare file name). */
@@ -288,34 +370,46 @@ static void stem_of(const char *path, char *buf, size_t cap)
         *dot = 0;
 }
 
+/* {====== Saving outside the script ======} */
+
 typedef struct SaveJob {
-    const char *path;
-    int rc;
+    const char *name;       /* in the output folder */
+    bool frame;             /* --frame N: the one frame, else the canvas */
 } SaveJob;
 
 static void save_protected(Interp *I, void *ud)
 {
     SaveJob *j = ud;
-    j->rc = bi_save_png(I, j->path);
+    int rc = j->frame ? bi_anim_save_frame(I, j->name) : bi_save_png(I, j->name);
+    if (rc == RS_STOP || I->rs.stopped)
+        interp_rs_fail(I, RS_STOP); /* a limit reached while saving is that limit */
+    if (rc != RS_OK && strstr(I->rs.err, "out of memory"))
+        interp_rs_fail(I, RS_ERR);
+    if (rc != RS_OK)
+        interp_raise(I, j->frame ? EXIT_USAGE : EXIT_IO, NULL, "%s", I->rs.err);
 }
 
-/* Write the canvas to path, inside the error boundary (composing the
- * layers may run out of memory). Returns 0, or an exit code after
- * printing why. */
+/* The name in the output folder of a path made by cli_out_path. */
+static const char *out_name(Interp *I, const char *path)
+{
+    size_t n = strlen(I->out_dir);
+    if (n && strncmp(path, I->out_dir, n) == 0 && path[n] == '/')
+        return path + n + 1;
+    return path;
+}
+
+static int save_job(Interp *I, SaveJob *j)
+{
+    int rc = interp_pcall(I, save_protected, j);
+    if (rc)
+        diag_print(stderr, &I->err);
+    return rc;
+}
+
 int cli_save_canvas(Interp *I, const char *path)
 {
-    SaveJob j = {path, RS_OK};
-    int rc = interp_pcall(I, save_protected, &j);
-    if (rc) {
-        diag_print(stderr, &I->err);
-        return rc;
-    }
-    if (j.rc != RS_OK) {
-        diag_plain(stderr, "%s", I->rs.err);
-        return EXIT_IO;
-    }
-    interp_note_output(I, path);
-    return EXIT_OK;
+    SaveJob j = {out_name(I, path), false};
+    return save_job(I, &j);
 }
 
 /* The output directory's path for a file name. */
@@ -327,20 +421,38 @@ void cli_out_path(Interp *I, const char *file, char *buf, size_t cap)
         snprintf(buf, cap, "%s", file);
 }
 
+/* Did the script draw anything? A canvas it made counts; a document that
+ * only measuring or reading created (one black layer, nothing else) not. */
+static bool drew(Interp *I)
+{
+    if (!I->touched)
+        return false;
+    if (I->canvas_made || !I->doc)
+        return I->canvas_made;
+    const ImgDoc *d = I->doc;
+    const ImgLayer *l = d->layers[0];
+    if (d->nlayers != 1 || !l->img || l->mask || l->adjust)
+        return true;
+    for (int y = 0; y < d->h; y++) {
+        const uint8_t *p = rs_px(l->img, 0, y);
+        for (int x = 0; x < d->w; x++, p += 4)
+            if (p[0] || p[1] || p[2] || p[3] != 255)
+                return true;
+    }
+    return false;
+}
+
 /* --frame N: frame N of the animation (with its onion skin) is NAME.png. */
 static int frame_save(Interp *I, const Options *o, const char *stem)
 {
     char file[300], full[4400];
     snprintf(file, sizeof file, "%s.png", stem);
     cli_out_path(I, file, full, sizeof full);
-    if (bi_anim_save_frame(I, full) != RS_OK) {
-        diag_plain(stderr, "%s", I->rs.err);
-        return EXIT_USAGE;
-    }
-    interp_note_output(I, full);
-    if (!o->quiet)
+    SaveJob j = {file, true};
+    int rc = save_job(I, &j);
+    if (rc == EXIT_OK && !o->quiet)
         fprintf(stderr, "gfxlab: wrote %s\n", full);
-    return EXIT_OK;
+    return rc;
 }
 
 /* A script that drew but saved nothing leaves NAME.png; one that recorded
@@ -349,21 +461,26 @@ static int implicit_save(Interp *I, const Options *o, const char *name)
 {
     char stem[256], file[300], full[4400];
     stem_of(name, stem, sizeof stem);
+    I->files->discard = false; /* --frame N: the one frame is written */
+    I->files->implicit = true;
     if (o->frame >= 0)
         return frame_save(I, o, stem);
     bool anim = bi_anim_unsaved_frames(I) > 0;
-    if ((!I->touched && !anim) || I->saved)
+    if ((!anim && !drew(I)) || I->saved)
         return EXIT_OK;
     snprintf(file, sizeof file, anim ? "%s.gif" : "%s.png", stem);
     cli_out_path(I, file, full, sizeof full);
     int rc = EXIT_OK;
-    if (anim && bi_anim_save_implicit(I, full) != RS_OK) {
-        diag_plain(stderr, "%s", I->rs.err);
-        rc = EXIT_IO;
-    } else if (anim) {
-        interp_note_output(I, full);
-    } else {
-        rc = cli_save_canvas(I, full);
+    if (anim && bi_anim_save_implicit(I, file) != RS_OK) {
+        if (I->rs.stopped) {
+            SaveJob j = {file, false}; /* raise the limit it reached, for the report */
+            I->rs.stopped = 0;
+            rc = save_job(I, &j);
+        } else {
+            rc = run_error(I, EXIT_IO, "%s", I->rs.err);
+        }
+    } else if (!anim) {
+        rc = cli_save_canvas(I, file);
     }
     if (rc == EXIT_OK && !o->quiet)
         fprintf(stderr, "gfxlab: wrote %s\n", full);
@@ -381,30 +498,74 @@ static int run_source(Interp *I, const Options *o, const char *name, char *text,
     return implicit_save(I, o, o->script && strcmp(o->script, "-") != 0 ? o->script : "out");
 }
 
-static int run_file(Interp *I, const Options *o)
+/* The script's text (o->script, "-" for standard input). */
+static char *read_script(Interp *I, const Options *o, size_t *len, int *rc)
 {
     bool std_in = strcmp(o->script, "-") == 0;
     FILE *f = std_in ? stdin : fopen(o->script, "rb");
     if (!f) {
-        diag_plain(stderr, "cannot open '%s': %s", o->script, strerror(errno));
-        return EXIT_IO;
+        *rc = run_error(I, EXIT_IO, "cannot open '%s': %s", o->script, strerror(errno));
+        return NULL;
     }
-    size_t len = 0;
-    char *text = read_all(f, &len);
+    char *text = read_all(f, len);
     int err = errno;
     if (!std_in)
         fclose(f);
-    if (!text) {
-        diag_plain(stderr, "cannot read '%s': %s", o->script, strerror(err));
-        return EXIT_IO;
-    }
-    if (!std_in) {
-        free(I->script_dir);
-        I->script_dir = dir_of(o->script);
-    }
-    int rc = run_source(I, o, std_in ? "<stdin>" : o->script, text, len);
+    if (!text)
+        *rc = run_error(I, EXIT_IO, "cannot read '%s': %s", o->script, strerror(err));
+    return text;
+}
+
+static int run_file(Interp *I, const Options *o)
+{
+    size_t len = 0;
+    int rc = 0;
+    char *text = read_script(I, o, &len, &rc);
+    if (!text)
+        return rc;
+    bool std_in = strcmp(o->script, "-") == 0;
+    rc = run_source(I, o, std_in ? "<stdin>" : o->script, text, len);
     free(text);
     return rc;
+}
+
+static int check_only(Interp *I, const Options *o)
+{
+    size_t len = 0;
+    int rc = 0;
+    char *text = read_script(I, o, &len, &rc);
+    if (!text)
+        return rc;
+    rc = interp_check(I, strcmp(o->script, "-") == 0 ? "<stdin>" : o->script, text, len);
+    if (rc)
+        diag_print(stderr, &I->err);
+    free(text);
+    return rc;
+}
+
+/* {====== Printed output ======}
+ * print() writes through a stream that counts every byte and keeps only the
+ * first max_stdout of them (more is dropped, not an error). */
+
+typedef struct OutCount {
+    FILE *to;               /* the real stdout */
+    uint64_t total, limit;  /* bytes printed; kept at most limit (0 = all) */
+} OutCount;
+
+static ssize_t out_write(void *cookie, const char *buf, size_t n)
+{
+    OutCount *c = cookie;
+    uint64_t room = !c->limit ? n : c->total >= c->limit ? 0 : c->limit - c->total;
+    size_t keep = room < n ? (size_t)room : n;
+    c->total += n;
+    if (keep && fwrite(buf, 1, keep, c->to) != keep)
+        return -1;
+    return (ssize_t)n;
+}
+
+static int out_close(void *cookie)
+{
+    return fflush(((OutCount *)cookie)->to);
 }
 
 /* {====== Entry ======} */
@@ -428,15 +589,25 @@ static void anim_progress(void *ud, int done, int total)
 static int setup(Interp *I, const Options *o)
 {
     if (o->out_dir) {
-        if (make_dir(o->out_dir) != 0) {
-            diag_plain(stderr, "cannot create output directory '%s': %s", o->out_dir,
-                       strerror(errno));
-            return EXIT_IO;
-        }
+        if (make_dir(o->out_dir) != 0)
+            return run_error(I, EXIT_IO, "cannot create output directory '%s': %s", o->out_dir,
+                             strerror(errno));
         free(I->out_dir);
         I->out_dir = strdup(o->out_dir);
     }
+    if (o->script && strcmp(o->script, "-") != 0) {
+        free(I->script_dir);
+        I->script_dir = dir_of(o->script);
+    }
+    if (!I->out_dir || !I->script_dir ||
+        interp_set_files(I, I->out_dir, I->script_dir, o->sandbox) != 0)
+        return run_error(I, EXIT_RUNTIME, "out of memory");
     I->sandbox = o->sandbox;
+    I->files->discard = o->frame >= 0; /* --frame N writes only the frame */
+    if (o->result_fd >= 0) {
+        I->files->on_output = cli_result_output;
+        I->files->on_output_ud = (void *)&o->result_fd;
+    }
     bi_anim_set_frame(I, o->frame);
     if (!o->quiet && isatty(2))
         bi_anim_set_progress(I, anim_progress, NULL);
@@ -444,61 +615,49 @@ static int setup(Interp *I, const Options *o)
     return 0;
 }
 
-static int check_only(Interp *I, const Options *o)
+static int run_what(Interp *I, Options *o)
 {
-    bool std_in = strcmp(o->script, "-") == 0;
-    FILE *f = std_in ? stdin : fopen(o->script, "rb");
-    if (!f) {
-        diag_plain(stderr, "cannot open '%s': %s", o->script, strerror(errno));
-        return EXIT_IO;
+    if (o->list_builtins) {
+        bi_write_reference(I, stdout, o->markdown);
+        return 0;
     }
-    size_t len = 0;
-    char *text = read_all(f, &len);
-    if (!std_in)
-        fclose(f);
-    if (!text) {
-        diag_plain(stderr, "cannot read '%s'", o->script);
-        return EXIT_IO;
-    }
-    int rc = interp_check(I, std_in ? "<stdin>" : o->script, text, len);
-    if (rc)
-        diag_print(stderr, &I->err);
-    free(text);
-    return rc;
+    if (o->code)
+        return run_source(I, o, "<-e>", (char *)o->code, strlen(o->code));
+    if (o->script && o->check_only)
+        return check_only(I, o);
+    if (o->script)
+        return run_file(I, o);
+    if (o->repl || isatty(0))
+        return cli_repl(I, o);
+    o->script = "-";
+    return run_file(I, o);
 }
 
 static int run_job(Options *o)
 {
-    double t0 = interp_now();
-    if (o->sandbox && o->lim.max_seconds <= 0)
-        o->lim.max_seconds = 10;
     Interp *I = interp_new(&o->lim);
     if (!I) {
-        diag_plain(stderr, "out of memory");
-        return EXIT_RUNTIME;
+        if (o->result_fd >= 0)
+            cli_result_finish(o, NULL, EXIT_RUNTIME, 0);
+        return run_error(NULL, EXIT_RUNTIME, "out of memory");
     }
+    OutCount oc = {stdout, 0, o->lim.max_stdout};
+    cookie_io_functions_t io = {NULL, out_write, NULL, out_close};
+    FILE *out = fopencookie(&oc, "w", io);
+    if (out)
+        I->out = out;
     int rc = setup(I, o);
-    if (rc) {
-        interp_free(I);
-        return rc;
-    }
-    if (o->list_builtins)
-        bi_write_reference(I, stdout, o->markdown);
-    else if (o->code)
-        rc = run_source(I, o, "<-e>", (char *)o->code, strlen(o->code));
-    else if (o->script && o->check_only)
-        rc = check_only(I, o);
-    else if (o->script)
-        rc = run_file(I, o);
-    else if (o->repl || isatty(0))
-        rc = cli_repl(I, o);
-    else {
-        o->script = "-";
-        rc = run_file(I, o);
-    }
-    if (o->report)
-        cli_write_report(o, I, rc, interp_now() - t0);
+    if (!rc)
+        rc = run_what(I, o);
+    fflush(I->out);
+    if (oc.limit && oc.total > oc.limit && !o->quiet && o->result_fd < 0)
+        fprintf(stderr, "gfxlab: printed output past %llu bytes was dropped (%llu bytes in all)\n",
+                (unsigned long long)oc.limit, (unsigned long long)oc.total);
+    if (o->result_fd >= 0)
+        cli_result_finish(o, I, rc, oc.total);
     interp_free(I);
+    if (out)
+        fclose(out);
     return rc;
 }
 
@@ -507,6 +666,24 @@ static void *job_thread(void *ud)
     Job *j = ud;
     j->rc = run_job(j->o);
     return NULL;
+}
+
+int cli_run(Options *o)
+{
+    /* Deep recursion needs a deep C stack: run on a thread sized for the
+     * depth limit (the memory is reserved, and used only if needed). */
+    int depth = o->lim.max_depth ? o->lim.max_depth : GFX_DEFAULT_DEPTH;
+    size_t stack = ((size_t)64 << 20) + (size_t)depth * 16384;
+    Job job = {o, 0};
+    pthread_attr_t attr;
+    pthread_t th;
+    if (pthread_attr_init(&attr) == 0 && pthread_attr_setstacksize(&attr, stack) == 0 &&
+        pthread_create(&th, &attr, job_thread, &job) == 0) {
+        pthread_join(th, NULL);
+        pthread_attr_destroy(&attr);
+        return job.rc;
+    }
+    return run_job(o);
 }
 
 int gfx_main(int argc, char **argv)
@@ -523,20 +700,13 @@ int gfx_main(int argc, char **argv)
         }
     }
     int rc = parse_args(&o, argc, argv);
-    if (rc)
+    if (rc) {
+        if (o.report)
+            cli_write_usage_report(&o, rc);
         return rc;
-    /* Deep recursion needs a deep C stack: run on a thread sized for the
-     * depth limit (the memory is reserved, and used only if needed). */
-    int depth = o.lim.max_depth ? o.lim.max_depth : GFX_DEFAULT_DEPTH;
-    size_t stack = ((size_t)64 << 20) + (size_t)depth * 16384;
-    Job job = {&o, 0};
-    pthread_attr_t attr;
-    pthread_t th;
-    if (pthread_attr_init(&attr) == 0 && pthread_attr_setstacksize(&attr, stack) == 0 &&
-        pthread_create(&th, &attr, job_thread, &job) == 0) {
-        pthread_join(th, NULL);
-        pthread_attr_destroy(&attr);
-        return job.rc;
     }
-    return run_job(&o);
+    cli_resolve_limits(&o);
+    if (o.report)
+        return cli_supervise(&o);
+    return cli_run(&o);
 }

@@ -2,8 +2,9 @@
 #define GFX_CLI_H
 /*
  * cli: the gfxlab command line — options, running a script or -e code, the
- * implicit output file — and what its parts share: the REPL (repl.c) and
- * the JSON report for graders (report.c).
+ * implicit output file — and what its parts share: the REPL (repl.c), the
+ * supervised run that --report asks for (supervise.c) and the JSON report
+ * for graders (report.c).
  *
  * gfx_main returns the exit status: 0 ok, 64 usage, 65 syntax error,
  * 70 runtime error or limit, 74 I/O.
@@ -12,6 +13,7 @@
 
 #include <stdbool.h>
 #include <stdio.h>
+#include <sys/resource.h>
 
 enum { EXIT_OK = 0, EXIT_USAGE = 64, EXIT_SYNTAX = 65, EXIT_RUNTIME = 70, EXIT_IO = 74 };
 
@@ -27,10 +29,12 @@ typedef struct Options {
     const char *out_dir;    /* -o */
     Define defs[64];
     int ndefs;
-    Limits lim;
+    Limits lim;             /* as given; cli_resolve_limits fills in the defaults */
     bool list_builtins, markdown, repl, quiet, check_only, sandbox;
     const char *report;     /* --report FILE: a JSON summary of the run */
     long frame;             /* --frame N, -1 = all */
+    char usage[300];        /* the message of a usage error */
+    int result_fd;          /* the supervised child's pipe to its parent, or -1 */
 } Options;
 
 /* The program: parse argv, run, return the exit status. */
@@ -38,18 +42,75 @@ int gfx_main(int argc, char **argv);
 
 /* {====== Shared by the parts of the CLI ======} */
 
-/* Write the canvas to path inside the error boundary. Returns 0, or an
- * exit code after printing why. */
+/* The defaults of the limits not given (--sandbox lowers them for grading). */
+void cli_resolve_limits(Options *o);
+
+/* Run what the options ask for in this process (on a thread with a C stack
+ * deep enough for the depth limit); returns the exit status. */
+int cli_run(Options *o);
+
+/* Write the canvas to path inside the error boundary. path is a name in
+ * the output folder, or the path cli_out_path gave for one. Returns 0, or
+ * an exit code after printing why. */
 int cli_save_canvas(Interp *I, const char *path);
 
-/* The output directory's path for a file name. */
+/* The output directory's path for a file name (for messages). */
 void cli_out_path(Interp *I, const char *file, char *buf, size_t cap);
 
 /* The interactive prompt (repl.c): reads statements until end of input. */
 int cli_repl(Interp *I, const Options *o);
 
-/* Write the JSON report of a finished run to o->report (report.c). I may be
- * NULL when no interpreter could be made. */
-void cli_write_report(const Options *o, Interp *I, int rc, double seconds);
+/* {====== The supervised run (supervise.c, report.c) ======}
+ * With --report, gfxlab forks: the child runs the script with its stdout
+ * on a pipe and its results (every file written, then the error and the
+ * counters) on another; the parent relays stdout up to the stdout limit,
+ * waits for the child's exit status or signal, and writes the report. */
+
+/* The child's account of its run, as the parent read it. */
+typedef struct RunResult {
+    bool finished;          /* the final record arrived */
+    int code;               /* exit status the child gave */
+    ErrorInfo err;          /* its error (msg, code, limit; loc, file below) */
+    char err_file[512];     /* the error's file name ("" when not located) */
+    bool located;
+    uint64_t steps, peak_memory, stdout_total;
+    RsOutput *out;          /* files written (paths owned) */
+    int nout, cap_out;
+} RunResult;
+
+/* What the parent saw of the child. */
+typedef struct Supervised {
+    RunResult res;
+    int status;             /* waitpid status */
+    bool killed_wall;       /* the parent killed it at the wall-time backstop */
+    struct rusage ru;       /* the child's resource use */
+    double seconds;         /* wall time of the run */
+    uint64_t stdout_seen;   /* bytes read from the child's stdout */
+    char *kept;             /* the stdout kept (owned), kept_len bytes */
+    size_t kept_len;
+} Supervised;
+
+/* Fork, run the options' job in the child and write the report in the
+ * parent. Returns the exit status. */
+int cli_supervise(Options *o);
+
+/* The child's side (report.c): send a file written (or removed) ... */
+void cli_result_output(void *fd, const RsOutput *o, bool removed);
+/* ... and, at the end, the error and the counters of the run. */
+void cli_result_finish(const Options *o, Interp *I, int rc, uint64_t stdout_total);
+
+/* The parent's side (report.c): read the child's records (data, n bytes)
+ * into r; a partial last line waits in *pending for more. */
+void cli_result_read(RunResult *r, char **pending, size_t *npending, const char *data,
+                     size_t n);
+void cli_result_free(RunResult *r);
+
+/* Write the report (atomically) of a supervised run with exit status rc;
+ * returns 0, or -1 when the report could not be written (after saying why). */
+int cli_write_report(const Options *o, const Supervised *s, int rc);
+
+/* A report for a run that never started (a usage error): status, exit
+ * code, message. Returns 0 or -1. */
+int cli_write_usage_report(const Options *o, int rc);
 
 #endif

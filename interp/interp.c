@@ -10,6 +10,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 
 /* {====== Memory ======} */
@@ -24,8 +25,10 @@ void *interp_alloc(Interp *I, void *p, size_t osize, size_t nsize)
     I->alloc_count++;
     if (I->fail_at && I->alloc_count == I->fail_at)
         return NULL;
-    if (nsize > osize && nsize - osize > I->lim.max_memory - I->mem_used)
+    if (nsize > osize && nsize - osize > I->lim.max_memory - I->mem_used) {
+        I->mem_refused = true;
         return NULL;
+    }
     void *q = realloc(p, nsize);
     if (!q)
         return NULL;
@@ -35,11 +38,16 @@ void *interp_alloc(Interp *I, void *p, size_t osize, size_t nsize)
     return q;
 }
 
+_Noreturn static void memory_limit(Interp *I)
+{
+    interp_limit(I, RS_LIMIT_MEMORY, NULL, "out of memory: the script needs more than the %zu "
+                 "MiB limit (raise it with --max-memory)", I->lim.max_memory >> 20);
+}
+
 _Noreturn static void out_of_memory(Interp *I, size_t n)
 {
     if (I->mem_used + n > I->lim.max_memory)
-        interp_raise(I, 70, NULL, "out of memory: the script needs more than the %zu MiB limit "
-                     "(raise it with --max-memory)", I->lim.max_memory >> 20);
+        memory_limit(I);
     interp_raise(I, 70, NULL, "out of memory");
 }
 
@@ -78,16 +86,6 @@ Obj *gfx_new_obj(Interp *I, ObjType t, size_t n)
 static void *rs_alloc_hook(void *ud, void *p, size_t osize, size_t nsize)
 {
     return interp_alloc(ud, p, osize, nsize);
-}
-
-/* The runtime's work hook: pixels and triangles count as steps. */
-static int rs_tick_hook(void *ud, uint64_t work)
-{
-    Interp *I = ud;
-    I->steps += work / 64;
-    if (I->steps >= I->lim.max_steps)
-        return 1;
-    return I->deadline > 0 && interp_now() > I->deadline;
 }
 
 /* {====== GC ======} */
@@ -212,6 +210,8 @@ int interp_pcall(Interp *I, void (*fn)(Interp *, void *), void *ud)
         I->ngstack = ngstack;
     }
     I->rs.stopped = 0;
+    I->rs.limit = RS_LIMIT_NONE;
+    I->mem_refused = false;
     return I->err.code ? I->err.code : 70;
 }
 
@@ -243,71 +243,135 @@ static void capture_trace(Interp *I)
     e->trace_total = I->nframes - covered;
 }
 
-void interp_raise_loc(Interp *I, int code, const Source *src, SrcLoc loc, const char *msg)
+_Noreturn static void raise_full(Interp *I, int code, const Source *src, SrcLoc loc,
+                                 const char *msg, RsLimit limit)
 {
     I->err.code = code;
     I->err.src = src;
     I->err.loc = loc;
     snprintf(I->err.msg, sizeof I->err.msg, "%s", msg);
     capture_trace(I);
+    I->err.limit = limit;
+    I->err.limit_value = interp_limit_value(I, limit);
     if (!I->jmp)
         abort(); /* a raise outside interp_pcall is a bug in the interpreter */
     longjmp(I->jmp->buf, 1);
 }
 
-void interp_raise(Interp *I, int code, const Ast *at, const char *fmt, ...)
+void interp_raise_loc(Interp *I, int code, const Source *src, SrcLoc loc, const char *msg)
+{
+    raise_full(I, code, src, loc, msg, RS_LIMIT_NONE);
+}
+
+_Noreturn static void raise_v(Interp *I, int code, const Ast *at, RsLimit limit,
+                              const char *fmt, va_list ap)
 {
     char msg[512];
-    va_list ap;
-    va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
     if (!at)
         at = I->cur_call ? I->cur_call : I->cur_stmt;
     SrcLoc loc = at ? at->loc : (SrcLoc){0, 0, 0, 0};
-    interp_raise_loc(I, code, at ? I->cur_src : NULL, loc, msg);
+    raise_full(I, code, at ? I->cur_src : NULL, loc, msg, limit);
 }
 
-void interp_rs_fail(Interp *I, int rc)
+void interp_raise(Interp *I, int code, const Ast *at, const char *fmt, ...)
 {
-    if (rc == RS_STOP || I->rs.stopped) {
-        I->rs.stopped = 0;
-        interp_steps(I, 0); /* raises the limit that was reached */
-        interp_raise(I, 70, NULL, "step limit of %llu reached (raise it with --max-steps)",
-                     (unsigned long long)I->lim.max_steps);
-    }
-    if (I->cur_bi)
-        interp_raise(I, 70, NULL, "%s: %s", I->cur_bi->name, I->rs.err);
-    interp_raise(I, 70, NULL, "%s", I->rs.err);
+    va_list ap;
+    va_start(ap, fmt);
+    raise_v(I, code, at, RS_LIMIT_NONE, fmt, ap);
+}
+
+void interp_limit(Interp *I, RsLimit which, const Ast *at, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    raise_v(I, 70, at, which, fmt, ap);
 }
 
 /* {====== Limits ======} */
 
 double interp_now(void)
 {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+    return rs_clock_wall();
+}
+
+double interp_limit_value(const Interp *I, RsLimit which)
+{
+    const Limits *l = &I->lim;
+    switch (which) {
+    case RS_LIMIT_CPU: return l->max_cpu;
+    case RS_LIMIT_WALL: return l->max_seconds;
+    case RS_LIMIT_STEPS: return (double)l->max_steps;
+    case RS_LIMIT_MEMORY: return (double)l->max_memory;
+    case RS_LIMIT_DEPTH: return l->max_depth;
+    case RS_LIMIT_SIDE: return l->max_side;
+    case RS_LIMIT_PIXELS: return (double)l->max_pixel_bytes;
+    case RS_LIMIT_STDOUT: return (double)l->max_stdout;
+    case RS_LIMIT_FILES: return (double)l->max_files;
+    case RS_LIMIT_BYTES: return (double)l->max_file_bytes;
+    case RS_LIMIT_LAYERS: return GFX_MAX_LAYERS;
+    case RS_LIMIT_FRAMES: return GFX_MAX_FRAMES;
+    default: return 0;
+    }
+}
+
+/* The runtime stopped the run: raise the limit it reached, worded with the
+ * option that raises it. */
+_Noreturn static void raise_stop(Interp *I)
+{
+    const RsCtx *c = &I->rs;
+    switch (c->limit) {
+    case RS_LIMIT_STEPS:
+        interp_limit(I, c->limit, NULL, "step limit of %llu reached (raise it with --max-steps)",
+                     (unsigned long long)I->lim.max_steps);
+    case RS_LIMIT_WALL:
+        interp_limit(I, c->limit, NULL, "wall time limit of %g seconds reached (raise it with "
+                     "--max-time)", I->lim.max_seconds);
+    case RS_LIMIT_CPU:
+        interp_limit(I, c->limit, NULL, "CPU time limit of %g seconds reached (raise it with "
+                     "--max-cpu)", I->lim.max_cpu);
+    case RS_LIMIT_NONE:
+        interp_raise(I, 70, NULL, "%s", c->err[0] ? c->err : "stopped");
+    default: /* a limit the runtime words itself (output files, ...) */
+        interp_limit(I, c->limit, NULL, "%s%s%s", I->cur_bi ? I->cur_bi->name : "",
+                     I->cur_bi ? ": " : "", c->err);
+    }
+}
+
+void interp_rs_fail(Interp *I, int rc)
+{
+    if (rc == RS_STOP || I->rs.stopped)
+        raise_stop(I);
+    if (I->rs.limit) /* a fixed limit (layers, ...): the run could go on, the script not */
+        interp_limit(I, I->rs.limit, NULL, "%s%s%s", I->cur_bi ? I->cur_bi->name : "",
+                     I->cur_bi ? ": " : "", I->rs.err);
+    if (I->mem_refused && strstr(I->rs.err, "out of memory"))
+        memory_limit(I);
+    if (I->cur_bi)
+        interp_raise(I, 70, NULL, "%s: %s", I->cur_bi->name, I->rs.err);
+    interp_raise(I, 70, NULL, "%s", I->rs.err);
 }
 
 void interp_steps(Interp *I, uint64_t n)
 {
     I->steps += n;
-    if (I->steps >= I->lim.max_steps)
-        interp_raise(I, 70, NULL, "step limit of %llu reached (raise it with --max-steps)",
-                     (unsigned long long)I->lim.max_steps);
-    if (I->deadline > 0 && interp_now() > I->deadline)
-        interp_raise(I, 70, NULL, "time limit of %g seconds reached (raise it with --max-time)",
-                     I->lim.max_seconds);
+    if (rs_check(&I->rs) != RS_OK)
+        raise_stop(I);
     uint64_t next = I->steps + 65536;
     I->next_check = next < I->lim.max_steps ? next : I->lim.max_steps;
 }
 
+void interp_poll(Interp *I)
+{
+    if (rs_poll(&I->rs) != RS_OK)
+        raise_stop(I);
+}
+
 /* {====== Life cycle ======} */
 
-static void set_limits(Interp *I, const Limits *lim)
+void interp_limits_in_force(const Limits *given, Limits *out)
 {
-    Limits l = lim ? *lim : (Limits){0};
+    Limits l = given ? *given : (Limits){0};
     if (!l.max_steps)
         l.max_steps = GFX_DEFAULT_STEPS;
     if (l.max_depth <= 0)
@@ -320,8 +384,20 @@ static void set_limits(Interp *I, const Limits *lim)
         l.max_side = RS_MAX_SIDE;
     if (!l.max_pixel_bytes || l.max_pixel_bytes > RS_MAX_BYTES)
         l.max_pixel_bytes = RS_MAX_BYTES;
+    *out = l;
+}
+
+static void set_limits(Interp *I, const Limits *lim)
+{
+    Limits l;
+    interp_limits_in_force(lim, &l);
     I->lim = l;
     I->next_check = 65536 < l.max_steps ? 65536 : l.max_steps;
+    I->rs.steps = &I->steps;
+    I->rs.max_steps = l.max_steps;
+    I->rs.max_wall = l.max_seconds > 0 ? l.max_seconds : 0;
+    I->rs.max_cpu = l.max_cpu > 0 ? l.max_cpu : 0;
+    I->rs.wall_start = rs_clock_wall();
 }
 
 static void identity(double *m, int n)
@@ -355,28 +431,25 @@ Interp *interp_new(const Limits *lim)
     Interp *I = calloc(1, sizeof *I);
     if (!I)
         return NULL;
+    rs_ctx_init(&I->rs);
     set_limits(I, lim);
     I->gc_threshold = (size_t)4 << 20;
     I->out = stdout;
     I->out_dir = strdup("");
     I->script_dir = strdup("");
-    rs_ctx_init(&I->rs);
     I->rs.alloc = rs_alloc_hook;
     I->rs.alloc_ud = I;
-    I->rs.tick = rs_tick_hook;
-    I->rs.tick_ud = I;
     I->doc_w = 640;
     I->doc_h = 480;
     xm_seed(I->rng, 0);
     gstate_init(&I->gs, I->doc_w, I->doc_h);
     I->ret = val_nil();
-    if (lim && lim->max_seconds > 0)
-        I->deadline = interp_now() + lim->max_seconds;
     /* a stack from the start: &I->stack[sp] is then always a valid address */
     I->stack = interp_alloc(I, NULL, 0, sizeof(Value) * 256);
     I->cap = I->stack ? 256 : 0;
     bi_registry_init(I);
-    if (!I->stack || !I->out_dir || !I->script_dir || !I->reg || bi_domains_init(I) != 0) {
+    if (!I->stack || !I->out_dir || !I->script_dir || interp_set_files(I, "", "", false) != 0 ||
+        !I->reg || bi_domains_init(I) != 0) {
         interp_free(I);
         return NULL;
     }
@@ -408,9 +481,7 @@ void interp_free(Interp *I)
     gfx_free(I, I->frames, sizeof(TraceFrame) * (size_t)I->cap_frames);
     gfx_free(I, I->gstack, sizeof(GState) * (size_t)I->cap_gstack);
     sb_free(&I->scratch);
-    for (int i = 0; i < I->noutputs; i++)
-        free(I->outputs[i]);
-    free(I->outputs);
+    rs_files_free(&I->rs, I->files);
     gfx_free(I, I->scratch_d, sizeof(double) * I->cap_scratch_d);
     gfx_free(I, I->scratch_i, sizeof(int) * I->cap_scratch_i);
     free(I->out_dir);
@@ -418,19 +489,45 @@ void interp_free(Interp *I)
     free(I);
 }
 
-void interp_note_output(Interp *I, const char *path)
+#ifndef GFX_SAMPLES_DIR
+#define GFX_SAMPLES_DIR ""
+#endif
+#ifndef GFX_SOURCE_SAMPLES
+#define GFX_SOURCE_SAMPLES ""
+#endif
+
+static bool is_dir(const char *path)
 {
-    if (I->noutputs == I->cap_outputs) {
-        int ncap = I->cap_outputs ? I->cap_outputs * 2 : 8;
-        char **no = realloc(I->outputs, sizeof *no * (size_t)ncap);
-        if (!no)
-            return;
-        I->outputs = no;
-        I->cap_outputs = ncap;
+    struct stat st;
+    return path[0] && stat(path, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+const char *interp_samples_dir(void)
+{
+    const char *env = getenv("GFX_SAMPLES");
+    if (env && env[0])
+        return env;
+    if (is_dir(GFX_SAMPLES_DIR))
+        return GFX_SAMPLES_DIR;
+    return is_dir(GFX_SOURCE_SAMPLES) ? GFX_SOURCE_SAMPLES : NULL;
+}
+
+int interp_set_files(Interp *I, const char *out_dir, const char *script_dir, bool sandbox)
+{
+    RsFiles *f = rs_files_new(&I->rs, out_dir, script_dir, interp_samples_dir(), sandbox);
+    if (!f)
+        return -1;
+    if (I->files) { /* keep what the old policy recorded and its limits */
+        f->max_files = I->files->max_files;
+        f->max_bytes = I->files->max_bytes;
+        rs_files_free(&I->rs, I->files);
+    } else {
+        f->max_files = I->lim.max_files;
+        f->max_bytes = I->lim.max_file_bytes;
     }
-    char *copy = strdup(path);
-    if (copy)
-        I->outputs[I->noutputs++] = copy;
+    I->files = f;
+    I->rs.files = f;
+    return 0;
 }
 
 void interp_hold(Interp *I, void *p, void (*fn)(Interp *I, void *p))

@@ -18,6 +18,7 @@
 #include "bgi/bgi.h"
 #include "core/canvas.h"
 #include "image/doc.h"
+#include "core/confine.h"
 #include "core/rs.h"
 #include "text/text.h"
 #include "bgi/text_bgi.h"
@@ -27,20 +28,27 @@
 #include <stdbool.h>
 #include <stdio.h>
 
-/* Limits; 0 means "use the default". Graders lower them. */
+/* Limits; 0 means "use the default" (for the time, stdout and file
+ * limits: none). Graders lower them; docs/language.md lists them all. */
 typedef struct Limits {
     uint64_t max_steps;    /* statements + loop iterations + builtin work units */
     int max_depth;         /* nested calls */
     double max_seconds;    /* wall time, 0 = none */
+    double max_cpu;        /* CPU time of the process in seconds, 0 = none */
     size_t max_memory;     /* bytes of objects, images and buffers */
     int max_side;          /* canvas / image side in pixels (hard cap 16384) */
     size_t max_pixel_bytes;/* bytes of RGBA per canvas / image (hard cap 256 MiB) */
+    uint64_t max_stdout;   /* bytes of printed output kept (more is dropped), 0 = all */
+    long max_files;        /* files a run may write, 0 = no limit */
+    uint64_t max_file_bytes; /* their total size in bytes, 0 = no limit */
 } Limits;
 
 #define GFX_DEFAULT_STEPS 100000000ull
 #define GFX_DEFAULT_DEPTH 1000
 #define GFX_MAX_DEPTH 100000
 #define GFX_DEFAULT_MEMORY ((size_t)2048 << 20)
+#define GFX_MAX_LAYERS 1000      /* layers of the document (a fixed limit) */
+#define GFX_MAX_FRAMES 10000     /* frames of one animation (a fixed limit) */
 
 /* A source text that was parsed (a script file, -e code, a REPL line). */
 typedef struct Source {
@@ -68,6 +76,8 @@ typedef struct ErrorInfo {
     TraceFrame trace[8];   /* innermost first */
     int ntrace;            /* frames stored */
     int trace_total;       /* frames there were */
+    RsLimit limit;         /* the limit reached, RS_LIMIT_NONE for any other error */
+    double limit_value;    /* its value in force (seconds, bytes, steps, ...) */
 } ErrorInfo;
 
 /* A protected-call boundary. */
@@ -121,7 +131,7 @@ struct Interp {
     uint64_t steps;
     uint64_t next_check;   /* steps value at which limits are checked next */
     int depth;
-    double deadline;       /* monotonic seconds, 0 = none */
+    bool mem_refused;      /* the allocator refused a block for the memory limit */
     /* errors */
     ErrJmp *jmp;
     ErrorInfo err;
@@ -150,9 +160,9 @@ struct Interp {
     char *out_dir;         /* save() resolves relative paths here ("" = cwd) */
     char *script_dir;      /* load() resolves relative paths here */
     bool sandbox;          /* confine reads and writes to their folders (graders) */
-    char **outputs;        /* every file written, in order (owned strings) */
-    int noutputs, cap_outputs;
+    RsFiles *files;        /* where files are read and written (I->rs.files) */
     bool touched;          /* the canvas was created or drawn on */
+    bool canvas_made;      /* canvas() was called */
     bool saved;            /* save() wrote the canvas at least once */
     int nsaved;            /* files written */
     uint64_t rng[2];       /* random() state */
@@ -203,6 +213,21 @@ _Noreturn void interp_raise(Interp *I, int code, const Ast *at, const char *fmt,
 #endif
     ;
 
+/* Raise the error of a reached limit (class 70): the message names the
+ * limit and its value; the report names the limit. */
+_Noreturn void interp_limit(Interp *I, RsLimit which, const Ast *at, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+/* The limits a run gets from `given` (NULL: all defaults): the defaults
+ * filled in and the hard maxima applied. */
+void interp_limits_in_force(const Limits *given, Limits *out);
+
+/* The value in force of a limit (what reports show), 0 if none. */
+double interp_limit_value(const Interp *I, RsLimit which);
+
 /* Raise at an explicit location. */
 _Noreturn void interp_raise_loc(Interp *I, int code, const Source *src, SrcLoc loc,
                                 const char *msg);
@@ -252,6 +277,10 @@ StrBuf *interp_scratch(Interp *I);
 /* Count n steps; raise when a step or time limit is reached. */
 void interp_steps(Interp *I, uint64_t n);
 
+/* Check the time limits if a few milliseconds have passed since the last
+ * check (after each builtin call); raise when one is reached. */
+void interp_poll(Interp *I);
+
 /* Seconds on a monotonic clock. */
 double interp_now(void);
 
@@ -259,8 +288,15 @@ double interp_now(void);
  * a limit, which is reported as such. */
 _Noreturn void interp_rs_fail(Interp *I, int rc);
 
-/* Record that a file was written (for --report). Never raises. */
-void interp_note_output(Interp *I, const char *path);
+/* Where the run's files are read and written (core/confine.h): writes go
+ * to out_dir, reads look in out_dir, script_dir and the sample images;
+ * sandbox applies the sandbox's rules. 0, or -1 when out of memory. */
+int interp_set_files(Interp *I, const char *out_dir, const char *script_dir, bool sandbox);
+
+/* The folder of the sample images (coffee.png, astronaut.png): $GFX_SAMPLES,
+ * else the installed folder, else the source tree's examples/data; NULL if
+ * none exists. */
+const char *interp_samples_dir(void);
 
 /* Reset the graphics state to its defaults for the current canvas size. */
 void interp_reset_state(Interp *I);

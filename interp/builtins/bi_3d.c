@@ -515,18 +515,15 @@ static Value bi_mesh(Interp *I, BiArgs *a)
     return mesh_value(I, m);
 }
 
-/* The runtime's "cannot read 'FULL PATH': reason" with the path as the
- * script wrote it; class 74 (I/O) for unreadable files. */
+/* The largest OBJ file read (as the runtime's own loader allows). */
+#define OBJ_MAX_BYTES ((size_t)256 << 20)
+
+/* A mesh that does not parse, named as the script wrote it. */
 _Noreturn static void obj_fail(Interp *I, const char *path)
 {
     const char *err = I->rs.err;
     if (I->rs.stopped)
         interp_rs_fail(I, RS_STOP);
-    if (strncmp(err, "cannot read '", 13) == 0) {
-        const char *why = strstr(err + 13, "': ");
-        interp_raise(I, 74, NULL, "load_obj: cannot read '%s': %s", path,
-                     why ? why + 3 : "unreadable");
-    }
     if (strncmp(err, "malformed OBJ: ", 15) == 0)
         bi_error(I, "malformed OBJ '%s': %s", path, err + 15);
     bi_error(I, "'%s': %s", path, err);
@@ -537,14 +534,13 @@ _Noreturn static void obj_fail(Interp *I, const char *path)
 static Value bi_load_obj(Interp *I, BiArgs *a)
 {
     const char *path = bi_str(a, 0);
-    if (!path[0])
-        bi_arg_error(I, a, 0, "file name must not be empty");
     M3ObjOpts o = {bi_bool(a, 1), 0, 0};
     if (a->given[2])
         o.max_faces = count_arg(I, a, 2, "max_faces", 1, M3_MAX_FACES);
-    char full[4096];
-    bi_path_in(I, path, full, sizeof full);
-    M3Mesh *m = m3_obj_load(&I->rs, full, &o);
+    size_t n;
+    unsigned char *text = bi_read_arg(I, a, 0, OBJ_MAX_BYTES, "read", &n);
+    M3Mesh *m = m3_obj_parse(&I->rs, (const char *)text, n, &o);
+    rs_free(&I->rs, text);
     if (!m)
         obj_fail(I, path);
     return mesh_value(I, m);

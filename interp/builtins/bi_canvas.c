@@ -11,70 +11,53 @@
 #include <sys/stat.h>
 
 /* {====== Paths ======}
- * Relative paths read from the script's directory (the input folder) and
- * write to the output directory. In the sandbox (--sandbox, for graders)
- * a path must be relative, without "..", and must resolve — through any
- * symbolic links — inside its folder. */
+ * A builtin hands the file name as the script wrote it to the runtime,
+ * whose file policy (core/confine.h, set up by the CLI) looks reads up in
+ * the output folder, the script's folder and the sample images, puts
+ * writes in the output folder and applies the sandbox's rules. Here the
+ * name itself is checked, so a bad one is an error at its argument. */
 
-static void join_path(Interp *I, const char *dir, const char *path, char *buf, size_t cap)
+const char *bi_name_flaw(const ObjStr *s)
 {
-    int n = path[0] == '/' || !dir[0] ? snprintf(buf, cap, "%s", path)
-                                      : snprintf(buf, cap, "%s/%s", dir, path);
-    if (n < 0 || (size_t)n >= cap)
-        bi_error(I, "path too long: '%.60s...'", path);
+    if (strlen(s->chars) != s->len)
+        return "a file name cannot hold a NUL byte";
+    for (size_t k = 0; k < s->len; k++)
+        if ((unsigned char)s->chars[k] < 0x20 || s->chars[k] == 0x7f)
+            return "a file name cannot hold control characters such as a newline";
+    return NULL;
 }
 
-static bool has_dotdot(const char *p)
+const char *bi_path_arg(Interp *I, BiArgs *a, int i, const char *verb)
 {
-    for (const char *s = p; (s = strstr(s, "..")); s += 2)
-        if ((s == p || s[-1] == '/') && (s[2] == 0 || s[2] == '/'))
-            return true;
-    return false;
+    const ObjStr *s = AS_STR(a->v[i]);
+    if (!s->len)
+        bi_arg_error(I, a, i, "file name must not be empty");
+    const char *flaw = bi_name_flaw(s);
+    if (flaw)
+        bi_arg_error(I, a, i, "%s", flaw);
+    if (rs_check_name(&I->rs, s->chars, verb) != RS_OK)
+        interp_raise(I, 74, a->node[i], "%s: %s", I->cur_bi ? I->cur_bi->name : verb,
+                     I->rs.err);
+    return s->chars;
 }
 
-/* Is the existing path `real` inside the folder dir? */
-static bool inside(const char *dir, const char *real)
+unsigned char *bi_read_arg(Interp *I, BiArgs *a, int i, size_t max, const char *verb,
+                           size_t *n)
 {
-    char rd[4096];
-    if (!realpath(dir[0] ? dir : ".", rd))
-        return false;
-    size_t n = strlen(rd);
-    return strncmp(real, rd, n) == 0 && (real[n] == '/' || real[n] == 0 || (n == 1 && rd[0] == '/'));
+    const char *path = bi_path_arg(I, a, i, verb);
+    unsigned char *data = rs_read_file(&I->rs, path, max, verb, n);
+    if (!data)
+        bi_io_fail(I, a->call);
+    return data;
 }
 
-static void sandbox_check(Interp *I, const char *dir, const char *path, const char *full, bool write)
+void bi_io_fail(Interp *I, const Ast *at)
 {
-    if (!I->sandbox)
-        return;
-    if (path[0] == '/' || has_dotdot(path))
-        bi_error(I, "'%s' is outside the %s folder (the sandbox allows relative paths without '..')",
-                 path, write ? "output" : "input");
-    char real[4096], parent[4096];
-    snprintf(parent, sizeof parent, "%s", full);
-    char *slash = strrchr(parent, '/');
-    const char *probe = full;
-    if (write) { /* the file may not exist yet: check its directory */
-        if (slash)
-            *slash = 0;
-        else
-            snprintf(parent, sizeof parent, ".");
-        probe = parent;
-    }
-    if (realpath(probe, real) && !inside(dir, real))
-        bi_error(I, "'%s' leads outside the %s folder (through a link)", path,
-                 write ? "output" : "input");
-}
-
-void bi_path_in(Interp *I, const char *path, char *buf, size_t cap)
-{
-    join_path(I, I->script_dir, path, buf, cap);
-    sandbox_check(I, I->script_dir, path, buf, false);
-}
-
-void bi_path_out(Interp *I, const char *path, char *buf, size_t cap)
-{
-    join_path(I, I->out_dir, path, buf, cap);
-    sandbox_check(I, I->out_dir, path, buf, true);
+    if (I->rs.stopped)
+        interp_rs_fail(I, RS_STOP);
+    if (strstr(I->rs.err, "out of memory"))
+        interp_rs_fail(I, RS_ERR); /* a runtime error (70), not the file's fault */
+    interp_raise(I, 74, at, "%s: %s", I->cur_bi ? I->cur_bi->name : "file", I->rs.err);
 }
 
 /* {====== Natives and fields ======} */
@@ -134,14 +117,16 @@ static Value bi_canvas(Interp *I, BiArgs *a)
     if (w < 1 || h < 1)
         bi_error(I, "size %dx%d is empty (each side must be at least 1)", w, h);
     if (w > I->lim.max_side || h > I->lim.max_side)
-        bi_error(I, "size %dx%d exceeds the limit of %d pixels per side", w, h, I->lim.max_side);
+        interp_limit(I, RS_LIMIT_SIDE, NULL, "canvas: size %dx%d exceeds the limit of %d "
+                     "pixels per side", w, h, I->lim.max_side);
     if ((double)w * h * 4 > (double)I->lim.max_pixel_bytes)
-        bi_error(I, "size %dx%d exceeds the limit of %zu MiB of pixels", w, h,
-                 I->lim.max_pixel_bytes >> 20);
+        interp_limit(I, RS_LIMIT_PIXELS, NULL, "canvas: size %dx%d exceeds the limit of %zu MiB "
+                     "of pixels", w, h, I->lim.max_pixel_bytes >> 20);
     img_doc_free(&I->rs, I->doc);
     I->doc = NULL;
     I->doc_w = w;
     I->doc_h = h;
+    I->canvas_made = true;
     ImgDoc *d = interp_doc(I);
     /* the viewport and current position follow the new screen */
     bgi_setviewport(&I->rs, &I->gs.bgi, d, 0, 0, w - 1, h - 1, 1);
@@ -199,7 +184,7 @@ static const char *extension(const char *path)
     return dot && (!slash || dot > slash) ? dot : "";
 }
 
-/* Write the composite of the document to path (already resolved). */
+/* Write the composite of the document to path (a name for the file policy). */
 int bi_save_png(Interp *I, const char *path)
 {
     RsImage *im = img_doc_composite(&I->rs, interp_doc(I));
@@ -216,21 +201,16 @@ int bi_save_png(Interp *I, const char *path)
  * one layer) or GIF (bi_anim.c: the timeline's frames, or the canvas). */
 static Value bi_save(Interp *I, BiArgs *a)
 {
-    const char *path = bi_str(a, 0);
-    if (!path[0])
-        bi_arg_error(I, a, 0, "file name must not be empty");
+    const char *path = bi_path_arg(I, a, 0, "write");
     const char *ext = extension(path);
     bool png = strcasecmp(ext, ".png") == 0, gif = strcasecmp(ext, ".gif") == 0;
     if (!png && !gif)
         bi_arg_error(I, a, 0, "cannot save '%s': unsupported file type '%s' (use .png or .gif)",
                      path, ext[0] ? ext : "(none)");
-    char full[4096];
-    bi_path_out(I, path, full, sizeof full);
     if (png)
-        bi_io_save_png(I, a, full);
+        bi_io_save_png(I, a, path);
     else
-        bi_anim_save_gif(I, a, full);
-    interp_note_output(I, full);
+        bi_anim_save_gif(I, a, path);
     I->saved = true;
     I->nsaved++;
     return val_nil();

@@ -23,16 +23,35 @@ static TxtFace *current_face(Interp *I)
     return gs->text.face;
 }
 
+/* The font name in argument i: no family has a NUL or a control character
+ * in its name, and no file can be named with one. */
+static const char *font_name_arg(Interp *I, BiArgs *a, int i)
+{
+    const char *flaw = bi_name_flaw(AS_STR(a->v[i]));
+    if (flaw)
+        bi_arg_error(I, a, i, "%s", flaw);
+    return bi_str(a, i);
+}
+
+/* A font that cannot be had: a file that cannot be read is an I/O error
+ * (74), anything else (an unknown family, not a font) a bad argument. */
+_Noreturn static void font_fail(Interp *I, BiArgs *a, int i)
+{
+    if (strncmp(I->rs.err, "cannot read font file", 21) == 0)
+        bi_io_fail(I, a->node[i] ? a->node[i] : a->call);
+    bi_arg_error(I, a, i, "%s", I->rs.err);
+}
+
 /* font(name, size): a family ("sans", "serif", "mono", "sans-bold", ...,
  * or a BGI name such as "triplex") or a font file path. */
 static Value bi_font(Interp *I, BiArgs *a)
 {
-    const char *name = bi_str(a, 0);
+    const char *name = font_name_arg(I, a, 0);
     if (!name[0])
         bi_arg_error(I, a, 0, "font name must not be empty");
     TxtFace *f = txt_font(&I->rs, bi_fonts(I), name);
     if (!f)
-        bi_arg_error(I, a, 0, "%s", I->rs.err);
+        font_fail(I, a, 0);
     if (a->given[1]) {
         double size = bi_num(a, 1);
         if (!(size > 0 && size <= TXT_MAX_SIZE))
@@ -82,9 +101,9 @@ enum { P_SIZE, P_COLOR, P_ALIGN, P_VALIGN, P_ANGLE, P_SPACING, P_OUTLINE, P_OUTL
 static void style_from_args(Interp *I, BiArgs *a, int base, TxtStyle *st)
 {
     if (a->given[base + P_FONT]) {
-        TxtFace *f = txt_font(&I->rs, bi_fonts(I), bi_str(a, base + P_FONT));
+        TxtFace *f = txt_font(&I->rs, bi_fonts(I), font_name_arg(I, a, base + P_FONT));
         if (!f)
-            bi_arg_error(I, a, base + P_FONT, "%s", I->rs.err);
+            font_fail(I, a, base + P_FONT);
         st->face = f;
     }
     if (a->given[base + P_SIZE])

@@ -32,7 +32,7 @@ check '[ -f o2/mine.png ] && [ ! -f o2/explicit.png ]' "save() writes to -o and 
 # an unwritable path fails with 74 and leaves no partial or temporary file
 printf 'canvas(3, 3)\nsave("missing-dir/x.png")\n' > fail.gfx
 expect_rc 74 "$GFX" -o o3 fail.gfx
-expect_file stderr.txt "fail.gfx:2:6: error: save: cannot write 'o3/missing-dir/x.png': No such file or directory
+expect_file stderr.txt "fail.gfx:2:6: error: save: cannot write 'missing-dir/x.png': No such file or directory
     2 | save(\"missing-dir/x.png\")
       |      ^~~~~~~~~~~~~~~~~~~"
 check '[ -z "$(ls -A o3)" ]' "a failed save leaves nothing behind"

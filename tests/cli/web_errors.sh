@@ -9,20 +9,20 @@ nothing_left() { [ -z "$(ls -A o)" ]; }
 # save(..., optimize: true) and save_image() into a missing directory: I/O error 74
 printf 'canvas(8, 8)\nsave("missing/x.png", optimize: true)\n' > s1.gfx
 expect_rc 74 "$GFX" -o o s1.gfx
-expect_file stderr.txt "s1.gfx:2:6: error: save: cannot write 'o/missing/x.png': No such file or directory
+expect_file stderr.txt "s1.gfx:2:6: error: save: cannot write 'missing/x.png': No such file or directory
     2 | save(\"missing/x.png\", optimize: true)
       |      ^~~~~~~~~~~~~~~"
 check nothing_left "a failed optimized save leaves nothing"
 printf 'canvas(8, 8)\nsave_image(getimage(0, 0, 7, 7), "missing/x.png", colors: 4)\n' > s2.gfx
 expect_rc 74 "$GFX" -o o s2.gfx
-check 'grep -q "save_image: cannot write .o/missing/x.png.: No such file or directory" stderr.txt' \
+check 'grep -q "save_image: cannot write .missing/x.png.: No such file or directory" stderr.txt' \
       "save_image names the file it cannot write"
 check nothing_left "a failed save_image leaves nothing"
 
 # max_kb: too small for even two colours: error 70 at max_kb:, no file
 printf 'canvas(64, 64)\nfor x in 0..64 { for y in 0..64 { putpixel(x, y, rgb(x * 4, y * 4, random(256))) } }\nsave("tiny.png", max_kb: 0.1)\n' > s3.gfx
 expect_rc 70 "$GFX" -o o s3.gfx
-check 'grep -q "s3.gfx:3:18: error: save: cannot fit .o/tiny.png. in 102 bytes: 2 colours already take" stderr.txt' \
+check 'grep -q "s3.gfx:3:18: error: save: cannot fit .tiny.png. in 102 bytes: 2 colours already take" stderr.txt' \
       "max_kb says what does not fit: $(head -1 stderr.txt)"
 check nothing_left "a budget that cannot be met leaves nothing"
 # the same budget that can be met writes a file within it
@@ -35,7 +35,7 @@ rm -f o/fits.png
 mkdir o/page.html
 printf 'webpage("page.html", images: ["%s/coffee.png"], optimize: false)\n' "$DATA" > w1.gfx
 expect_rc 74 "$GFX" -o o w1.gfx
-check 'grep -q "webpage: cannot write .o/page.html." stderr.txt' "the page's write error names it: $(head -1 stderr.txt)"
+check 'grep -q "webpage: cannot write .page.html.: it is a folder" stderr.txt' "the page's write error names it: $(head -1 stderr.txt)"
 check '[ "$(ls -A o)" = page.html ] && [ -z "$(ls -A o/page.html)" ]' "no image or temporary file is left"
 rmdir o/page.html
 # a page in a missing directory: nothing is written at all

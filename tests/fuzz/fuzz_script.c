@@ -30,8 +30,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         return 0;
     FILE *devnull = fopen("/dev/null", "w");
     I->out = devnull;
-    free(I->out_dir);
-    I->out_dir = strdup("/tmp/gfx-fuzz-out"); /* saves land here, or fail */
+    /* saves land here, or fail */
+    if (interp_set_files(I, "/tmp/gfx-fuzz-out", "", false) != 0) {
+        interp_free(I);
+        fclose(devnull);
+        return 0;
+    }
     interp_run(I, "<fuzz>", (const char *)data, size, false);
     interp_free(I);
     fclose(devnull);

@@ -71,10 +71,7 @@ static void check_example(const char *name, uint64_t want, const char *saved)
     Interp *I = interp_new(NULL);
     FILE *devnull = fopen("/dev/null", "w");
     I->out = devnull;
-    free(I->script_dir);
-    I->script_dir = strdup(dir);
-    free(I->out_dir);
-    I->out_dir = strdup(out);
+    CHECK_INT(interp_set_files(I, out, dir, false), 0);
     int rc = interp_run(I, path, src, len, false);
     CHECK_INT(rc, 0);
     if (rc)

@@ -434,8 +434,16 @@ static Value bi_frames(Interp *I, BiArgs *a)
     if (A->running)
         bi_error(I, "timelines do not nest (frames() { } inside another frames() { })");
     int n = bi_int(I, a, 0);
-    if (n < 0 || n > ANIM_MAX_FRAMES)
-        bi_arg_error(I, a, 0, "frame count must be from 0 to %d, got %d", ANIM_MAX_FRAMES, n);
+    if (n < 0)
+        bi_arg_error(I, a, 0, "frame count must not be negative, got %d", n);
+    int have = A->rec.saved ? 0 : A->rec.count;
+    if (n > ANIM_MAX_FRAMES - have && !have)
+        interp_limit(I, RS_LIMIT_FRAMES, a->node[0], "frames: %d frames are more than the limit "
+                     "of %d frames per animation", n, ANIM_MAX_FRAMES);
+    if (n > ANIM_MAX_FRAMES - have)
+        interp_limit(I, RS_LIMIT_FRAMES, a->node[0], "frames: %d more frames would make the "
+                     "animation %d frames long, past the limit of %d frames", n, have + n,
+                     ANIM_MAX_FRAMES);
     Timeline tl = {.a = a, .n = n, .inclusive = bi_bool(a, 3)};
     check_timing(I, a, &tl);
     if (A->frame_done || n == 0)

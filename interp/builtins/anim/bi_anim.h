@@ -61,7 +61,7 @@ int bi_anim_save_frame(Interp *I, const char *path);
 
 /* {====== Shared inside the domain ======} */
 
-enum { ANIM_MAX_ONION = 10, ANIM_ESTIMATE = 4, ANIM_MAX_FRAMES = 1000000 };
+enum { ANIM_MAX_ONION = 10, ANIM_ESTIMATE = 4, ANIM_MAX_FRAMES = GFX_MAX_FRAMES };
 
 /* The frames recorded since the last save of an animation. */
 typedef struct AnimRec {

@@ -133,52 +133,55 @@ static int write_gif(RsCtx *ctx, FrameSrc *s, const char *path, const GifOut *o,
 }
 
 /* One max_kb try with c colours (0: as asked, exact when the colours fit):
- * written to tmp, renamed over path when it fits. *fits says which. */
-static int try_colors(RsCtx *ctx, FrameSrc *s, const char *tmp, const char *path, GifOut *o,
-                      int c, double limit, bool *fits, long *bytes)
+ * encoded without keeping the file, to learn its size. *fits says whether
+ * it is within limit. */
+static int try_colors(RsCtx *ctx, FrameSrc *s, const char *path, GifOut *o, int c,
+                      double limit, bool *fits, long *bytes)
 {
+    bool keep = ctx->files->discard;
+    ctx->files->discard = true;
     o->colors = c;
-    int rc = write_gif(ctx, s, tmp, o, bytes);
+    int rc = write_gif(ctx, s, path, o, bytes);
+    ctx->files->discard = keep;
     *fits = rc == RS_OK && *bytes <= limit;
-    if (*fits && rename(tmp, path) != 0)
-        return rs_fail(ctx, "cannot write '%s': %s", path, strerror(errno));
     return rc;
 }
 
 /* max_kb: the most colours whose GIF fits — first as asked, then halving
- * the count until it fits, then narrowing the gap (to 1/8). Each fitting
- * try replaces the file, so the best one stays. */
+ * the count until it fits, then narrowing the gap (to 1/8) — and then that
+ * one written. Needs the context's file policy (ctx->files). */
 static int write_gif_max(RsCtx *ctx, FrameSrc *s, const char *path, GifOut *o, double max_kb,
                          long *bytes)
 {
-    char tmp[4200];
-    snprintf(tmp, sizeof tmp, "%s.max-kb.tmp", path);
     double limit = max_kb * 1024;
     bool fits;
     long b;
-    int fail = o->colors ? o->colors : 256, fit = 0;
-    int rc = try_colors(ctx, s, tmp, path, o, o->colors, limit, &fits, &b);
+    int asked = o->colors, fail = o->colors ? o->colors : 256, fit = -1;
+    int rc = try_colors(ctx, s, path, o, asked, limit, &fits, &b);
     if (rc == RS_OK && fits)
-        fit = fail, *bytes = b;
-    for (int c = fail / 2; rc == RS_OK && !fit && c >= 2; c /= 2) {
-        rc = try_colors(ctx, s, tmp, path, o, c, limit, &fits, &b);
+        fit = asked;
+    for (int c = fail / 2; rc == RS_OK && fit < 0 && c >= 2; c /= 2) {
+        rc = try_colors(ctx, s, path, o, c, limit, &fits, &b);
         if (fits)
-            fit = c, *bytes = b;
+            fit = c;
         else
             fail = c;
     }
-    while (rc == RS_OK && fit && fail - fit > 1 + fit / 8) {
+    while (rc == RS_OK && fit > 0 && fail - fit > 1 + fit / 8) {
         int c = (fit + fail) / 2;
-        rc = try_colors(ctx, s, tmp, path, o, c, limit, &fits, &b);
+        rc = try_colors(ctx, s, path, o, c, limit, &fits, &b);
         if (fits)
-            fit = c, *bytes = b;
+            fit = c;
         else
             fail = c;
     }
-    remove(tmp);
-    if (rc == RS_OK && !fit)
+    if (rc == RS_OK && fit < 0)
         return rs_fail(ctx, "cannot write '%s' within max_kb %g: even 2 colours make it larger",
                        path, max_kb);
+    if (rc == RS_OK) {
+        o->colors = fit;
+        rc = write_gif(ctx, s, path, o, bytes);
+    }
     return rc;
 }
 
@@ -240,8 +243,8 @@ static void gif_options(Interp *I, BiArgs *a, GifOut *o, double *max_kb)
 
 _Noreturn static void out_fail(Interp *I, const Ast *at, const char *what, int rc)
 {
-    if (rc == RS_STOP)
-        interp_rs_fail(I, rc);
+    if (rc == RS_STOP || I->rs.stopped)
+        interp_rs_fail(I, RS_STOP);
     interp_raise(I, 74, at, "%s: %s", what, I->rs.err);
 }
 
@@ -288,7 +291,7 @@ static AnimRec *animation_to_save(Interp *I, AnimRec *r)
     return same ? r : NULL;
 }
 
-void bi_anim_save_gif(Interp *I, BiArgs *a, const char *full)
+void bi_anim_save_gif(Interp *I, BiArgs *a, const char *path)
 {
     BiAnim *A = bi_anim(I);
     if (A->running)
@@ -311,8 +314,8 @@ void bi_anim_save_gif(Interp *I, BiArgs *a, const char *full)
     FrameSrc s;
     src_init(&s, rec, still);
     long bytes = 0;
-    int rc = max_kb > 0 ? write_gif_max(&I->rs, &s, full, &o, max_kb, &bytes)
-                        : write_gif(&I->rs, &s, full, &o, &bytes);
+    int rc = max_kb > 0 ? write_gif_max(&I->rs, &s, path, &o, max_kb, &bytes)
+                        : write_gif(&I->rs, &s, path, &o, &bytes);
     if (still) {
         interp_release(I);
         rs_image_free(&I->rs, still);
@@ -353,28 +356,6 @@ static AnimRec *recording_for(Interp *I)
     return &A->rec;
 }
 
-/* mkdir -p for the output directory of a sequence. */
-static int make_dirs(RsCtx *ctx, const char *dir)
-{
-    char p[4096];
-    snprintf(p, sizeof p, "%s", dir);
-    for (char *c = p + 1;; c++) {
-        if (*c != '/' && *c != 0)
-            continue;
-        char keep = *c;
-        *c = 0;
-        if (mkdir(p, 0777) != 0 && errno != EEXIST)
-            return rs_fail(ctx, "cannot create directory '%s': %s", p, strerror(errno));
-        if (!keep)
-            break;
-        *c = keep;
-    }
-    struct stat st;
-    if (stat(p, &st) != 0 || !S_ISDIR(st.st_mode))
-        return rs_fail(ctx, "cannot create directory '%s': not a directory", p);
-    return RS_OK;
-}
-
 static int write_sequence(RsCtx *ctx, AnimRec *rec, FramesSeq *seq)
 {
     AnimReplay rp;
@@ -394,6 +375,7 @@ Value bi_anim_save_frames(Interp *I, BiArgs *a)
     int digits = bi_int(I, a, 2);
     if (!dir[0])
         bi_arg_error(I, a, 0, "directory name must not be empty");
+    bi_path_arg(I, a, 0, "create folder");
     if (!stem[0] || strchr(stem, '/'))
         bi_arg_error(I, a, 1, "stem must be a file name without '/', got \"%s\"", stem);
     if (digits < 1 || digits > 9)
@@ -401,19 +383,12 @@ Value bi_anim_save_frames(Interp *I, BiArgs *a)
     AnimRec *rec = recording_for(I);
     if (!rec)
         return val_num(0);
-    char full[4096];
-    bi_path_out(I, dir, full, sizeof full);
-    FramesSeq seq = {.dir = full, .stem = stem, .digits = digits};
-    int rc = make_dirs(&I->rs, full);
+    FramesSeq seq = {.dir = dir, .stem = stem, .digits = digits};
+    int rc = rs_make_dirs(&I->rs, dir);
     if (rc == RS_OK)
         rc = write_sequence(&I->rs, rec, &seq);
     if (rc != RS_OK)
         out_fail(I, a->node[0], "save_frames", rc);
-    for (int k = 0; k < seq.next; k++) {
-        char path[4096];
-        if (frames_seq_path(&I->rs, &seq, k, path, sizeof path) == RS_OK)
-            interp_note_output(I, path);
-    }
     rec->saved = true;
     I->saved = true;
     I->nsaved += seq.next;
@@ -503,7 +478,7 @@ static void sheet_options(Interp *I, BiArgs *a, const AnimRec *rec, SheetOpts *o
 
 Value bi_anim_contact_sheet(Interp *I, BiArgs *a)
 {
-    const char *path = bi_str(a, 0);
+    const char *path = bi_path_arg(I, a, 0, "write");
     size_t len = strlen(path);
     if (len < 5 || strcasecmp(path + len - 4, ".png") != 0)
         bi_arg_error(I, a, 0, "a contact sheet is a PNG: the name must end in .png, got \"%s\"",
@@ -513,12 +488,9 @@ Value bi_anim_contact_sheet(Interp *I, BiArgs *a)
     sheet_options(I, a, rec, &o);
     if (!rec)
         return val_nil();
-    char full[4096];
-    bi_path_out(I, path, full, sizeof full);
-    int rc = write_sheet(&I->rs, rec, full, &o);
+    int rc = write_sheet(&I->rs, rec, path, &o);
     if (rc != RS_OK)
         out_fail(I, a->node[0], "contact_sheet", rc);
-    interp_note_output(I, full);
     rec->saved = true;
     I->saved = true;
     I->nsaved++;

@@ -448,57 +448,34 @@ static ImgLoadOpts load_opts(const Interp *I)
     return o;
 }
 
-/* Raise a loading error (class 74), naming the file as the script did. */
-static _Noreturn void load_fail(Interp *I, BiArgs *a, const char *path, const char *full, int rc)
-{
-    if (rc == RS_STOP || I->rs.stopped)
-        interp_rs_fail(I, RS_STOP);
-    const char *e = I->rs.err;
-    if (strstr(e, "out of memory"))
-        interp_rs_fail(I, RS_ERR); /* a runtime error (70), not the file's fault */
-    char quoted[4200];
-    snprintf(quoted, sizeof quoted, "'%s'", full);
-    const char *at = strstr(e, quoted);
-    if (at && strcmp(path, full) != 0)
-        interp_raise(I, 74, a->call, "%s: %.*s'%s'%s", I->cur_bi->name, (int)(at - e), e, path,
-                     at + strlen(quoted));
-    interp_raise(I, 74, a->call, "%s: %s", I->cur_bi->name, e);
-}
-
-static const char *path_arg(Interp *I, BiArgs *a, int i, char *full, size_t cap)
-{
-    const char *path = bi_str(a, i);
-    if (!path[0])
-        bi_arg_error(I, a, i, "file name must not be empty");
-    bi_path_in(I, path, full, cap);
-    return path;
-}
-
 /* load(path, frame): a PNG, GIF (one frame, composited) or JPEG file. */
 static Value bi_load(Interp *I, BiArgs *a)
 {
-    char full[4096];
-    const char *path = path_arg(I, a, 0, full, sizeof full);
     int frame = a->given[1] ? bi_int(I, a, 1) : 0;
     if (frame < 0)
         bi_arg_error(I, a, 1, "frame must not be negative, got %d", frame);
+    size_t n;
+    unsigned char *data = bi_read_arg(I, a, 0, IMG_LOAD_MAX_FILE, "load", &n);
+    const char *path = bi_str(a, 0);
     ImgLoadOpts o = load_opts(I);
-    RsImage *im = frame ? img_load_frame_file(&I->rs, full, frame, NULL, &o)
-                        : img_load_file(&I->rs, full, &o);
+    RsImage *im = frame ? img_load_frame_mem(&I->rs, data, n, path, frame, NULL, &o)
+                        : img_load_mem(&I->rs, data, n, path, &o);
+    rs_free(&I->rs, data);
     if (!im)
-        load_fail(I, a, path, full, RS_ERR);
+        bi_io_fail(I, a->call);
     return img_value(I, im);
 }
 
 /* load_frames(path): every frame of a GIF (a list of images). */
 static Value bi_load_frames(Interp *I, BiArgs *a)
 {
-    char full[4096];
-    const char *path = path_arg(I, a, 0, full, sizeof full);
+    size_t n;
+    unsigned char *data = bi_read_arg(I, a, 0, IMG_LOAD_MAX_FILE, "load", &n);
     ImgLoadOpts o = load_opts(I);
-    ImgAnim *an = img_load_anim_file(&I->rs, full, &o);
+    ImgAnim *an = img_load_anim_mem(&I->rs, data, n, bi_str(a, 0), &o);
+    rs_free(&I->rs, data);
     if (!an)
-        load_fail(I, a, path, full, RS_ERR);
+        bi_io_fail(I, a->call);
     BiImg *st = img_state(I);
     orphans_free(I, st);
     if (!orphans_reserve(I, st, an->nframes)) {

@@ -213,7 +213,7 @@ static RsImage *picture_to_save(Interp *I, BiArgs *a, int il)
 
 enum { S_PATH, S_COLORS, S_DITHER, S_OPTIMIZE, S_MAXKB, S_LAYER, S_LOOP, S_DELAY };
 
-void bi_io_save_png(Interp *I, BiArgs *a, const char *full)
+void bi_io_save_png(Interp *I, BiArgs *a, const char *name)
 {
     const char *path = bi_str(a, S_PATH);
     if (a->given[S_LOOP])
@@ -223,7 +223,7 @@ void bi_io_save_png(Interp *I, BiArgs *a, const char *full)
     IoPng o;
     io_png_args(I, a, S_COLORS, S_DITHER, S_OPTIMIZE, S_MAXKB, &o);
     RsImage *im = picture_to_save(I, a, S_LAYER);
-    int rc = io_png_write(I, full, im, &o, NULL, NULL);
+    int rc = io_png_write(I, name, im, &o, NULL, NULL);
     rs_image_free(&I->rs, im);
     if (rc != RS_OK)
         io_write_fail(I, a, S_PATH, S_MAXKB, rc);
@@ -233,13 +233,11 @@ void bi_io_save_png(Interp *I, BiArgs *a, const char *full)
 static Value bi_save_image(Interp *I, BiArgs *a)
 {
     BgiImage *im = bi_image_arg(I, a, 0);
-    const char *path = bi_str(a, 1);
+    const char *path = bi_path_arg(I, a, 1, "write");
     io_require_png(I, a, 1, path);
     IoPng o;
     io_png_args(I, a, 2, 3, 4, 5, &o);
-    char full[4096];
-    bi_path_out(I, path, full, sizeof full);
-    int rc = io_png_write(I, full, im->rgba, &o, NULL, NULL);
+    int rc = io_png_write(I, path, im->rgba, &o, NULL, NULL);
     if (rc != RS_OK)
         io_write_fail(I, a, 1, 5, rc);
     I->nsaved++;
@@ -247,15 +245,6 @@ static Value bi_save_image(Interp *I, BiArgs *a)
 }
 
 /* {====== identify ======} */
-
-void io_path_written(Interp *I, const char *path, char *buf, size_t cap)
-{
-    struct stat st;
-    bi_path_out(I, path, buf, cap);
-    if (path[0] == '/' || stat(buf, &st) == 0)
-        return;
-    bi_path_in(I, path, buf, cap);
-}
 
 const char *io_color_type_name(int ct)
 {
@@ -362,9 +351,9 @@ int io_identify(Interp *I, const char *path, IoInfo *o)
     memset(o, 0, sizeof *o);
     o->color_type = -1;
     o->bit_depth = 8;
-    FILE *f = fopen(path, "rb");
+    FILE *f = rs_fopen_read(&I->rs, path, "read");
     if (!f)
-        return rs_fail(&I->rs, "cannot read '%s': %s", path, strerror(errno));
+        return RS_ERR;
     uint8_t head[16];
     size_t n = fread(head, 1, sizeof head, f);
     fseek(f, 0, SEEK_END);
@@ -389,14 +378,10 @@ int io_identify(Interp *I, const char *path, IoInfo *o)
 /* identify(path): what a PNG, GIF or JPEG file holds (a record). */
 static Value bi_identify(Interp *I, BiArgs *a)
 {
-    const char *path = bi_str(a, 0);
-    if (!path[0])
-        bi_arg_error(I, a, 0, "file name must not be empty");
-    char full[4096];
-    io_path_written(I, path, full, sizeof full);
+    const char *path = bi_path_arg(I, a, 0, "read");
     IoInfo in;
-    if (io_identify(I, full, &in) != RS_OK)
-        interp_raise(I, 74, a->node[0], "identify: %s", I->rs.err);
+    if (io_identify(I, path, &in) != RS_OK)
+        bi_io_fail(I, a->node[0]);
     bool png = in.format == IMG_FORMAT_PNG;
     Value chunks = val_list(I, in.nchunks);
     interp_push(I, chunks);

@@ -93,7 +93,7 @@ typedef struct IoInfo {
     int nchunks;
 } IoInfo;
 
-/* Read what the header of a resolved path says (the image is decoded only
+/* Read what the header of a file says (path found by the file policy) (the image is decoded only
  * for JPEG, whose size is in a later marker). RS_ERR with "cannot read ..."
  * or "... is not a PNG, GIF or JPEG file" in I->rs.err. */
 int io_identify(Interp *I, const char *path, IoInfo *out);
@@ -103,11 +103,6 @@ void io_format_label(const IoInfo *in, char *buf, size_t cap);
 
 /* The PNG colour type name: "gray", "rgb", "palette", "gray+alpha", "rgba". */
 const char *io_color_type_name(int ct);
-
-/* Resolve a relative path of a file to read that the script may have
- * written: the output directory if the file is there, else the script's
- * directory (as load() does). */
-void io_path_written(Interp *I, const char *path, char *buf, size_t cap);
 
 /* Check that path ends in .png (case-insensitive); raise at argument i. */
 void io_require_png(Interp *I, BiArgs *a, int i, const char *path);

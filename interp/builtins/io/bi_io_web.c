@@ -28,7 +28,7 @@ enum { W_PATH, W_TITLE, W_IMAGES, W_WIDTH, W_COLORS, W_DITHER, W_OPTIMIZE, W_INT
 typedef struct WebItem {
     Value entry;          /* the list item (kept alive by the argument list) */
     const char *source;   /* the file name given, or NULL for an image value */
-    char path[4096];      /* the source resolved (files only) */
+    char path[4096];      /* the source's name (files only) */
     const char *alt;      /* alt text (a string value's chars, or the stem) */
     int width;            /* display width asked for, 0 = default */
     const RsImage *orig;  /* the original pixels (owned_orig or the value's) */
@@ -48,6 +48,7 @@ typedef struct WebJob {
     char (*written)[4096]; /* files written by this call, for removal on failure */
     int nwritten;
     StrBuf html;
+    RsCtx *ctx;            /* the interpreter's (for removing files) */
 } WebJob;
 
 struct BiIO {
@@ -91,6 +92,7 @@ static WebJob *job_new(Interp *I, int n)
     if (!j)
         interp_rs_fail(I, RS_ERR);
     I->io->job = j;
+    j->ctx = &I->rs;
     j->items = rs_calloc(&I->rs, (size_t)n, sizeof *j->items);
     j->written = rs_calloc(&I->rs, (size_t)n * 2 + 1, sizeof *j->written);
     if (!j->items || !j->written)
@@ -167,6 +169,9 @@ static void read_entry(Interp *I, BiArgs *a, int k, Value e, WebItem *it)
     it->source = val_is(src, OBJ_STR) ? AS_STR(src)->chars : NULL;
     if (it->source && !it->source[0])
         bi_arg_error(I, a, W_IMAGES, "item %d: the file name is empty", k + 1);
+    const char *flaw = it->source ? bi_name_flaw(AS_STR(src)) : NULL;
+    if (flaw)
+        bi_arg_error(I, a, W_IMAGES, "item %d: %s", k + 1, flaw);
     it->orig = it->source ? NULL : bi_image_of(src)->rgba;
     it->alt = alt.type != VAL_NIL ? AS_STR(alt)->chars : NULL;
     make_stem(it->source ? it->source : it->alt ? it->alt : "", it->stem, sizeof it->stem);
@@ -179,13 +184,19 @@ static void read_entry(Interp *I, BiArgs *a, int k, Value e, WebItem *it)
 /* Load a file entry with the interpreter's limits. */
 static void load_source(Interp *I, BiArgs *a, WebItem *it)
 {
-    io_path_written(I, it->source, it->path, sizeof it->path);
-    if (io_identify(I, it->path, &it->orig_info) != RS_OK)
-        interp_raise(I, 74, a->node[W_IMAGES], "webpage: %s", I->rs.err);
+    snprintf(it->path, sizeof it->path, "%s", it->source);
+    if (rs_check_name(&I->rs, it->path, "read") != RS_OK ||
+        io_identify(I, it->path, &it->orig_info) != RS_OK)
+        bi_io_fail(I, a->node[W_IMAGES]);
     ImgLoadOpts lo = {.max_side = I->lim.max_side, .max_bytes = I->lim.max_pixel_bytes};
-    it->owned_orig = img_load_file(&I->rs, it->path, &lo);
+    size_t n;
+    unsigned char *data = rs_read_file(&I->rs, it->path, IMG_LOAD_MAX_FILE, "load", &n);
+    if (!data)
+        bi_io_fail(I, a->node[W_IMAGES]);
+    it->owned_orig = img_load_mem(&I->rs, data, n, it->path, &lo);
+    rs_free(&I->rs, data);
     if (!it->owned_orig)
-        interp_raise(I, I->rs.stopped ? 70 : 74, a->node[W_IMAGES], "webpage: %s", I->rs.err);
+        bi_io_fail(I, a->node[W_IMAGES]);
     it->orig = it->owned_orig;
 }
 
@@ -259,8 +270,11 @@ static int make_variants(Interp *I, WebJob *j)
 /* Remove the files this call wrote (after a failure). */
 static void unwrite(WebJob *j)
 {
+    char err[sizeof j->ctx->err];
+    memcpy(err, j->ctx->err, sizeof err); /* removing is not the failure to report */
     for (int i = 0; i < j->nwritten; i++)
-        unlink(j->written[i]);
+        rs_remove_output(j->ctx, j->written[i]);
+    memcpy(j->ctx->err, err, sizeof err);
     j->nwritten = 0;
 }
 
@@ -507,7 +521,7 @@ static Value result_list(Interp *I, const WebJob *j)
 /* Check the page's own arguments (before anything is read or written). */
 static void check_page_args(Interp *I, BiArgs *a, IoPng *o)
 {
-    const char *path = bi_str(a, W_PATH);
+    const char *path = bi_path_arg(I, a, W_PATH, "write");
     const char *dot = strrchr(path, '.'), *slash = strrchr(path, '/');
     if (!path[0])
         bi_arg_error(I, a, W_PATH, "file name must not be empty");
@@ -545,7 +559,7 @@ Value bi_webpage(Interp *I, BiArgs *a)
         read_entry(I, a, k, l->items[k], &probe);
     }
     char page[4096], dir[4096];
-    bi_path_out(I, bi_str(a, W_PATH), page, sizeof page);
+    snprintf(page, sizeof page, "%s", bi_str(a, W_PATH));
     dir_of(page, dir, sizeof dir);
     WebJob *j = job_new(I, l->len);
     int width = a->given[W_WIDTH] ? bi_int(I, a, W_WIDTH) : 0;
