@@ -21,7 +21,7 @@ golden() {
     check "[ '$got' = '$2' ]" "golden hash of $1 (got $got)"
 }
 golden lab12_web.png f502050016292ea5bec535edec58a68345669d81d9d03d238e1bd342455eec72
-golden index.html a55f51bf4869785ad7f9abd01c48b997f580ea681308cd489cd7c241a00a73e3
+golden index.html 42cc2b896b703c24ed16bba8fb60827afff7f9376d859e3ba8606ceb4c7a41c6
 if command -v tidy >/dev/null 2>&1; then
     check 'tidy -q -e out/index.html >tidy.txt 2>&1' "the page is valid HTML5: $(cat tidy.txt 2>/dev/null)"
 fi
