@@ -165,6 +165,8 @@ typedef struct Scan {
     Cross *cr;      /* crossings of one scanline */
     double ymin, ymax, xmin, xmax;
     void *heap;     /* one block holding e, act and cr when not on the stack */
+    RsCtx *ctx;     /* re-sorting counts its moves as work here */
+    int stopped;    /* a limit was reached while sorting a row */
 } Scan;
 
 enum { SCAN_STACK_EDGES = 64 };
@@ -255,6 +257,7 @@ static int scan_build(RsCtx *ctx, Scan *s, const double *xy, const int *counts, 
     size_t n = (size_t)total + 1;
     size_t bytes = n * (2 * sizeof(Edge) + sizeof(int) + sizeof(Cross));
     memset(s, 0, sizeof *s);
+    s->ctx = ctx;
     char *mem = stack;
     if (bytes > stack_bytes) {
         mem = s->heap = rs_malloc(ctx, bytes);
@@ -285,6 +288,7 @@ static int scan_cross(Scan *s, double y, int *next)
     while (*next < s->ne && s->e[*next].y0 <= y)
         s->act[s->nact++] = (*next)++;
     int m = 0, keep = 0;
+    uint64_t moves = 0;
     for (int i = 0; i < s->nact; i++) {
         const Edge *e = &s->e[s->act[i]];
         if (e->y1 <= y)
@@ -297,9 +301,14 @@ static int scan_cross(Scan *s, double y, int *next)
             j--;
         }
         s->cr[j] = c;
+        moves += (uint64_t)(m - 1 - j) + 1;
+        if (moves >= 65536 && !s->stopped) { /* many crossings: a long line to sort */
+            s->stopped = rs_tick(s->ctx, moves) != RS_OK;
+            moves = 0;
+        }
     }
     s->nact = keep;
-    return m;
+    return s->stopped ? 0 : m;
 }
 
 /* x of an edge at row y in 32.32: stepped for edges with both ends near
@@ -338,6 +347,7 @@ static int scan_row(Scan *s, int y, int *next)
         e->fx = edge_fx(e, y, 1);
         s->act[s->nact++] = (int)(e - s->e);
     }
+    uint64_t moves = 0;
     for (int i = 1; i < s->nact; i++) {
         int k = s->act[i], j = i;
         int64_t x = s->e[k].fx;
@@ -346,6 +356,14 @@ static int scan_row(Scan *s, int y, int *next)
             j--;
         }
         s->act[j] = k;
+        moves += (uint64_t)(i - j);
+        if (moves >= 65536) { /* edges that cross a lot make a row long to sort */
+            if (rs_tick(s->ctx, moves) != RS_OK) {
+                s->stopped = 1;
+                return 0;
+            }
+            moves = 0;
+        }
     }
     for (int i = 0; i < s->nact; i++) {
         s->cr[i].fx = s->e[s->act[i]].fx;
@@ -429,6 +447,10 @@ int d2_fill_polys(RsCtx *ctx, RsCanvas *c, const double *xy, const int *counts, 
         }
         for (int y = y0; y <= y1 && st == RS_OK; y++) {
             int m = scan_row(&s, y, &next);
+            if (s.stopped) {
+                st = RS_STOP;
+                break;
+            }
             scan_spans(c, &s, m, rule, y, f, solid);
             work += (uint64_t)m + 16;
             if (work >= 4096) {
@@ -530,7 +552,7 @@ int d2_fill_polys_aa(RsCtx *ctx, RsCanvas *c, const double *xy, const int *count
                 aa_subline(&s, scan_cross(&s, sy, &next), rule, acc, x0, x1);
             }
             aa_flush(c, acc, x0, x1, y, p);
-            st = rs_tick(ctx, (uint64_t)(x1 - x0 + 1));
+            st = s.stopped ? RS_STOP : rs_tick(ctx, (uint64_t)(x1 - x0 + 1));
         }
         rs_free(ctx, acc);
     }
