@@ -46,7 +46,8 @@ field nodir.json '[.status, .exit_code, .error.message, .outputs]' \
 # a report that cannot be written is a non-zero exit
 expect_rc 74 "$GFX" -q --report afile/r.json -o out in/good.gfx
 check 'grep -q "cannot write the report" stderr.txt' "an unwritable report is said"
-# a crash: the report names the signal
+# a run killed by a signal (SIGKILL: a sanitizer build turns SIGSEGV into
+# SIGABRT): the report names it
 printf 'while true { }\n' > in/spin.gfx
 "$GFX" -q --report sig.json in/spin.gfx > /dev/null 2>&1 &
 parent=$!
@@ -57,11 +58,11 @@ for i in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20; do
     sleep 0.1
 done
 sleep 0.2
-kill -SEGV "$child"
+kill -KILL "$child"
 wait "$parent"
-check '[ $? -eq 70 ]' "a crashed run exits 70"
+check '[ $? -eq 70 ]' "a killed run exits 70"
 field sig.json '[.status, .exit_code, .signal, .error.message]' \
-      '["signal",70,{"number":11,"name":"SIGSEGV"},"the run was killed by signal 11 (SIGSEGV)"]'
+      '["signal",70,{"number":9,"name":"SIGKILL"},"the run was killed by signal 9 (SIGKILL)"]'
 # SIGTERM to gfxlab reaches the run, and the report is still written
 "$GFX" -q --report term.json in/spin.gfx > /dev/null 2>&1 &
 parent=$!
