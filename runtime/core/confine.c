@@ -93,8 +93,8 @@ int rs_check_name(RsCtx *ctx, const char *path, const char *verb)
         return name_fail(ctx, verb, path, "the name is empty");
     for (const unsigned char *p = (const unsigned char *)path; *p; p++)
         if (*p < 0x20 || *p == 0x7f)
-            return name_fail(ctx, verb, path, "file names with control characters (such as a "
-                                              "newline) are refused");
+            return name_fail(ctx, verb, path, "a file name cannot hold control characters "
+                                              "such as a newline");
     if (!strict(ctx))
         return RS_OK;
     if (path[0] == '/')
