@@ -13,7 +13,7 @@
  * ~/.gfxlab_history) and tab completion are in repl_edit.c. */
 #include "cli.h"
 
-#include "codec/png_io.h"
+#include "core/confine.h"
 #include "diag.h"
 #include "help.h"
 #include "repl_edit.h"
@@ -236,7 +236,7 @@ static void cmd_save(Repl *R, const char *file)
         return;
     }
     char full[4400];
-    bi_path_out(I, file, full, sizeof full);
+    cli_out_path(I, file, full, sizeof full);
     printf("wrote %s\n", full);
 }
 
@@ -263,13 +263,12 @@ static void cmd_save_script(Repl *R, const char *file)
     }
     char full[4400];
     cli_out_path(*R->pI, file, full, sizeof full);
-    if (file[0] == '/')
-        snprintf(full, sizeof full, "%s", file);
     RsCtx ctx;
     rs_ctx_init(&ctx);
+    ctx.files = (*R->pI)->files; /* into the output folder, as save() writes */
     char *tmp;
-    FILE *f = rs_atomic_open(&ctx, full, &tmp);
-    if (!f || rs_atomic_close(&ctx, f, tmp, full, write_script(R, f)) != RS_OK) {
+    FILE *f = rs_atomic_open(&ctx, file, &tmp);
+    if (!f || rs_atomic_close(&ctx, f, tmp, file, write_script(R, f)) != RS_OK) {
         diag_plain(stderr, "%s", ctx.err);
         return;
     }

@@ -225,12 +225,13 @@ bool view_changed(View *v, Interp *I, const ViewMark *mark)
     return true;
 }
 
-int view_save_png(Interp *I, const char *path, char *err, size_t cap)
+int view_save_png(Interp *I, const char *name, char *err, size_t cap)
 {
     RsCtx ctx;
     rs_ctx_init(&ctx);
+    ctx.files = I->files; /* the run's file policy: its output folder and list */
     RsImage *im = I->doc ? img_doc_composite(&ctx, I->doc) : NULL;
-    int rc = im ? png_save(&ctx, path, im, NULL) : RS_ERR;
+    int rc = im ? png_save(&ctx, name, im, NULL) : RS_ERR;
     if (rc != RS_OK)
         snprintf(err, cap, "%s", I->doc ? ctx.err : "nothing was drawn");
     rs_image_free(&ctx, im);

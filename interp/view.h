@@ -83,8 +83,10 @@ void view_publish(View *v, const ViewPic *pic);
  * something was shown. */
 bool view_changed(View *v, Interp *I, const ViewMark *mark);
 
-/* Write I's picture to path as PNG on a context of its own (for the picture
- * of a failed run). RS_OK, or RS_ERR with the reason in err. */
-int view_save_png(Interp *I, const char *path, char *err, size_t cap);
+/* Write I's picture as the PNG file name through I's file policy (in its
+ * output folder, listed among its outputs), on a context of its own with no
+ * limits of the run (for the picture of a failed run). RS_OK, or RS_ERR with
+ * the reason in err. */
+int view_save_png(Interp *I, const char *name, char *err, size_t cap);
 
 #endif

@@ -100,7 +100,7 @@ static void run_script(Watch *w)
     if (I && w->rc == 0) {
         I->out = out ? out : stdout;
         ViewMark mark = view_mark(I);
-        w->rc = cli_run(I, w->o);
+        w->rc = cli_run_script(I, w->o);
         fflush(I->out);
         view_pic_free(&w->view, &w->pic);
         if (!I->doc)
@@ -394,7 +394,7 @@ int cli_run_window(Interp *I, const Options *o)
         return EXIT_IO;
     }
     ViewMark mark = view_mark(I);
-    int rc = cli_run(I, o);
+    int rc = cli_run_script(I, o);
     ViewPic pic;
     if (view_collect(&v, I, &mark, &pic)) {
         view_publish(&v, &pic);

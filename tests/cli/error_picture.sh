@@ -23,4 +23,6 @@ expect_rc 70 "$GFX" -o o4 -e 'print(1); error("no drawing")'
 check '[ -z "$(ls o4)" ]' "a failure before drawing leaves nothing"
 expect_rc 70 "$GFX" --sandbox -o o5 fail.gfx
 check '[ -z "$(ls o5)" ]' "--sandbox leaves only what the script saved"
+expect_rc 70 "$GFX" -o o6 --max-steps 1000 -e 'canvas(2, 2); background(RED); while true { }'
+check '[ -z "$(ls o6)" ]' "a run stopped by a limit writes nothing past it"
 finish
