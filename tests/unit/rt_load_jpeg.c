@@ -295,8 +295,9 @@ static void test_progressive_scans_count(void)
     CHECK(im && near(im, 10, 10, 200, 40, 40, 8));
     rs_image_free(&c, im);
     uint64_t prog_work = work_seen + c.pending;
-    /* baseline: one scan read and one pass out (2 x 65536); progressive: 10 scans */
-    CHECK(base_work == 2 * 256 * 256);
+    /* baseline: the new image's pixels, one scan read and one pass out
+     * (3 x 65536); progressive: 10 scans */
+    CHECK(base_work == 3 * 256 * 256);
     CHECK(prog_work >= 10 * 256 * 256);
     /* stop inside the scans, long before the first output row */
     rs_ctx_init(&c);
