@@ -703,6 +703,7 @@ Value bi_call(Interp *I, const Builtin *bi, const Ast *call, Value *args, const 
         fill_and_check(I, sp, &a);
     }
     Value r = bi->fn(I, &a);
+    interp_poll(I); /* a builtin that ran long (or stopped) ends the run here */
     I->cur_call = old_call;
     I->cur_bi = old_bi;
     return r;
@@ -877,4 +878,17 @@ void bi_write_reference(Interp *I, FILE *f, bool md)
             write_consts(f, I->reg->bgi, md);
         }
     }
+}
+
+/* {====== The tables, for help() ======} */
+
+const char *bi_domain(Interp *I, int i, const Builtin **fns, const BiConst **consts,
+                      const BiConst **extra)
+{
+    if (i < 0 || i >= (int)(sizeof domains / sizeof *domains) - 1)
+        return NULL;
+    *fns = domains[i].fns;
+    *consts = domains[i].consts;
+    *extra = domains[i].fns == bi_draw_table && I->reg->bgi ? I->reg->bgi : bi_no_consts;
+    return domains[i].name;
 }

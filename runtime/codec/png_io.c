@@ -10,59 +10,6 @@
 #include <unistd.h>
 #include <zlib.h>
 
-/* {====== Atomic files ======} */
-
-FILE *rs_atomic_open(RsCtx *ctx, const char *path, char **tmp)
-{
-    size_t n = strlen(path) + 16;
-    char *name = rs_malloc(ctx, n);
-    if (!name)
-        return NULL;
-    snprintf(name, n, "%s.tmpXXXXXX", path);
-    int fd = mkstemp(name);
-    if (fd < 0) {
-        rs_fail(ctx, "cannot write '%s': %s", path, strerror(errno));
-        rs_free(ctx, name);
-        return NULL;
-    }
-    /* mkstemp makes the file 0600; give it the permissions open() would */
-    mode_t mask = umask(0);
-    umask(mask);
-    (void)fchmod(fd, 0666 & ~mask);
-    FILE *f = fdopen(fd, "wb");
-    if (!f) {
-        rs_fail(ctx, "cannot write '%s': %s", path, strerror(errno));
-        close(fd);
-        unlink(name);
-        rs_free(ctx, name);
-        return NULL;
-    }
-    *tmp = name;
-    return f;
-}
-
-int rs_atomic_close(RsCtx *ctx, FILE *f, char *tmp, const char *path, bool ok)
-{
-    int rc = RS_OK;
-    if (fflush(f) != 0 || ferror(f)) {
-        if (ok)
-            rc = rs_fail(ctx, "cannot write '%s': %s", path, strerror(errno));
-        ok = false;
-    }
-    if (fclose(f) != 0 && ok) {
-        rc = rs_fail(ctx, "cannot write '%s': %s", path, strerror(errno));
-        ok = false;
-    }
-    if (ok && rename(tmp, path) != 0) {
-        rc = rs_fail(ctx, "cannot write '%s': %s", path, strerror(errno));
-        ok = false;
-    }
-    if (!ok)
-        unlink(tmp);
-    rs_free(ctx, tmp);
-    return ok ? RS_OK : (rc == RS_OK ? RS_ERR : rc);
-}
-
 /* {====== One zlib stream in bounded pieces ======} */
 
 /* How each level compresses: the libdeflate level for smooth and for noisy
@@ -477,4 +424,33 @@ int png_save(RsCtx *ctx, const char *path, const RsImage *im, const PngSaveOpts 
     rs_free(ctx, row);
     int rc2 = rs_atomic_close(ctx, f, tmp, path, rc == RS_OK);
     return rc == RS_OK ? rc2 : rc;
+}
+
+int png_encode(RsCtx *ctx, const RsImage *im, const PngSaveOpts *opts, uint8_t **out, size_t *n)
+{
+    PngColor color = opts && opts->color != PNG_AUTO ? opts->color : png_auto_color(im);
+    int level = opts && opts->level >= 0 && opts->level <= 9 ? opts->level : 6;
+    char *mem = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&mem, &len);
+    uint8_t *row = rs_malloc(ctx, (size_t)im->w * 4);
+    if (!f || !row) {
+        if (f)
+            fclose(f);
+        free(mem);
+        rs_free(ctx, row);
+        return row ? rs_fail(ctx, "cannot encode a PNG: out of memory") : RS_ERR;
+    }
+    ctx->err[0] = 0;
+    int rc = write_png(ctx, f, "(memory)", im, color, level, row);
+    rs_free(ctx, row);
+    if (fclose(f) != 0 && rc == RS_OK)
+        rc = rs_fail(ctx, "cannot encode a PNG: out of memory");
+    *out = rc == RS_OK ? rs_malloc(ctx, len ? len : 1) : NULL;
+    if (*out) {
+        memcpy(*out, mem, len);
+        *n = len;
+    }
+    free(mem);
+    return *out ? RS_OK : RS_ERR;
 }

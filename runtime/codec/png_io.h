@@ -8,6 +8,7 @@
  * a failed or interrupted save never leaves a partial file. Output is
  * deterministic: no time or text chunks, fixed compression settings.
  */
+#include "core/confine.h"
 #include "core/image.h"
 
 #include <stdbool.h>
@@ -32,6 +33,10 @@ typedef struct PngSaveOpts {
  * directory"), or RS_STOP when the tick hook stopped it (a tick per row; no
  * file is left). */
 int png_save(RsCtx *ctx, const char *path, const RsImage *im, const PngSaveOpts *opts);
+
+/* The PNG file of im in memory: *out (allocated on ctx, free with rs_free)
+ * holds *n bytes, the same bytes png_save would write. RS_OK or RS_ERR. */
+int png_encode(RsCtx *ctx, const RsImage *im, const PngSaveOpts *opts, uint8_t **out, size_t *n);
 
 /* The colour type PNG_AUTO would choose for im. */
 PngColor png_auto_color(const RsImage *im);
@@ -87,15 +92,5 @@ void png_z_free(PngZ *z);
 
 /* Write one PNG chunk (length, type, data, CRC) to sink. */
 int png_put_chunk(PngSinkFn sink, void *ud, const char *type, const uint8_t *data, size_t n);
-
-/* {====== Atomic files (shared by every writer) ======} */
-
-/* Open a temporary file beside path for writing; *tmp receives its name
- * (owned, free with rs_free). NULL on failure with ctx->err set. */
-FILE *rs_atomic_open(RsCtx *ctx, const char *path, char **tmp);
-
-/* Finish an atomic write: close f and rename tmp over path when ok is true,
- * otherwise remove tmp. Frees tmp. Returns RS_OK or RS_ERR. */
-int rs_atomic_close(RsCtx *ctx, FILE *f, char *tmp, const char *path, bool ok);
 
 #endif

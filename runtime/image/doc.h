@@ -104,6 +104,10 @@ typedef struct ImgLayer {
     ImgStyle styles[IMG_STYLE_COUNT]; /* layer effects, indexed by ImgStyleKind */
 } ImgLayer;
 
+/* The most layers a document may have (a fixed limit: past it, adding one
+ * fails with ctx->limit RS_LIMIT_LAYERS). */
+#define IMG_MAX_LAYERS 1000
+
 typedef struct ImgDoc {
     int w, h;           /* size of every layer */
     ImgLayer **layers;  /* bottom first */
@@ -113,6 +117,8 @@ typedef struct ImgDoc {
     RsPalette pal;      /* the BGI palette */
     int bkcolor;        /* BGI background colour (the palette entry 0 shows it) */
     CsMode mode;        /* colour mode (CS_MODE_RGB initially) */
+    RsCtx *ctx;         /* the context it was made with (borrowed): canvases on it
+                           count their pixels there as work */
 } ImgDoc;
 
 /* {====== Document and layers ======} */

@@ -21,7 +21,7 @@ golden() {
     check "[ '$got' = '$2' ]" "golden hash of $1 (got $got)"
 }
 golden lab12_web.png d7cd1f1e3bc8bc2f08b06392229ba0983551fc3b212d674584606992e010b0ca
-golden index.html badd285563ed53631534a95d762814d545a3677d3888c97cd65ca6eb152c9961
+golden index.html 4e1a65068da8a85f9d41eac545f0d94704fb5e6ab253e412ff4b17919474686b
 if command -v tidy >/dev/null 2>&1; then
     check 'tidy -q -e out/index.html >tidy.txt 2>&1' "the page is valid HTML5: $(cat tidy.txt 2>/dev/null)"
 fi
