@@ -1030,8 +1030,11 @@ typedef struct Out {
 static int out_put(void *ud, const uint8_t *d, size_t n)
 {
     Out *o = ud;
-    if (o->f)
-        return fwrite(d, 1, n, o->f) == n ? RS_OK : rs_fail(o->ctx, "%s", strerror(errno));
+    if (o->f) { /* a failed write may be a limit reached by the file's stream */
+        if (fwrite(d, 1, n, o->f) == n)
+            return RS_OK;
+        return o->ctx->stopped ? RS_STOP : rs_fail(o->ctx, "%s", strerror(errno));
+    }
     if (rs_grow(o->ctx, (void **)&o->mem, &o->cap, o->n + n, 1) != RS_OK)
         return RS_ERR;
     memcpy(o->mem + o->n, d, n);
@@ -1215,9 +1218,11 @@ static int quick_save(RsCtx *ctx, const char *path, const RsImage *im, const Png
     int rc = stats_build(ctx, st, im);
     char *tmp = NULL;
     Out o = {0};
-    if (rc == RS_OK && !(o.f = rs_atomic_open(ctx, path, &tmp)))
-        rc = RS_ERR;
-    else if (rc == RS_OK)
+    if (rc == RS_OK && !(o.f = rs_atomic_open(ctx, path, &tmp))) {
+        rs_free(ctx, st); /* the file policy's reason names the file already */
+        return ctx->stopped ? RS_STOP : RS_ERR;
+    }
+    if (rc == RS_OK)
         rc = quick_encode(ctx, im, st, NULL, level_of(opts), &o, info);
     rs_free(ctx, st);
     if (o.f) {

@@ -3,8 +3,8 @@
 # left; a file that existed before stays as it was.
 . "$(dirname "$0")/lib.sh"
 printf 'canvas(3000, 2000)\ngradient((0, 0), (3000, 2000), RED, BLUE)\nsave("big.png")\n' > plain.gfx
-expect_rc 70 "$GFX" -q --max-steps 100000 plain.gfx
-expect_file stderr.txt 'plain.gfx:3:1: error: step limit of 100000 reached (raise it with --max-steps)
+expect_rc 70 "$GFX" -q --max-steps 500000 plain.gfx
+expect_file stderr.txt 'plain.gfx:3:1: error: step limit of 500000 reached (raise it with --max-steps)
     3 | save("big.png")
       | ^~~~~~~~~~~~~~~'
 check '[ "$(ls)" = "$(printf "expected.txt\nplain.gfx\nstderr.txt\nstdout.txt")" ]' \
