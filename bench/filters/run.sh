@@ -20,7 +20,7 @@ printf '3 3 1 0\n0 -1 0\n-1 5 -1\n0 -1 0\n' > sharpen.mat
 R=$ROOT/runtime
 cc -O2 -std=c17 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -ffp-contract=off -fno-fast-math \
    -I"$R" "$ROOT/bench/filters/bench_filters.c" \
-   "$R/core/rs.c" "$R/core/image.c" "$R/core/canvas.c" "$R/codec/png_io.c" "$R/image/resample.c" "$R/image/flt_priv.c" \
+   "$R/core/rs.c" "$R/core/confine.c" "$R/core/image.c" "$R/core/canvas.c" "$R/codec/png_io.c" "$R/image/resample.c" "$R/image/flt_priv.c" \
    "$R/image/adjust.c" "$R/image/adjust_color.c" "$R/image/adjust_hist.c" "$R/image/filter.c" "$R/image/filter_blur.c" \
    "$R/image/filter_rank.c" "$R/image/effects.c" "$R/image/distort.c" -lpng -ldeflate -lz -lm -o bench_filters
 convert-im6.q16 -version | head -1

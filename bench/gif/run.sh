@@ -10,5 +10,5 @@ DATA=${GFX_DATA:-$HERE/../../examples/data}
 mkdir -p "$OUT"
 gcc -std=c17 -O2 -ffp-contract=off -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -I"$R" \
     "$HERE/bench_gif.c" "$R/codec/gif_enc.c" "$R/codec/gif_lzw.c" "$R/codec/quantize.c" "$R/core/indexed.c" \
-    "$R/codec/png_io.c" "$R/core/image.c" "$R/core/rs.c" -lgif -lpng -ldeflate -lz -lm -o "$OUT/bench_gif"
+    "$R/codec/png_io.c" "$R/core/confine.c" "$R/core/image.c" "$R/core/rs.c" -lgif -lpng -ldeflate -lz -lm -o "$OUT/bench_gif"
 "$OUT/bench_gif" "$OUT" "$DATA/coffee.png"
