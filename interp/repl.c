@@ -21,6 +21,8 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <signal.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -51,10 +53,47 @@ typedef struct Repl {
 
 /* {====== Running code ======} */
 
+/* Ctrl-C while code runs stops that code, not the session: the handler
+ * raises a flag that the runtime's work hook reads at its next check of the
+ * limits (a few thousand steps, or a row of pixels, later). */
+static volatile sig_atomic_t interrupt_flag;
+
+static void on_interrupt(int sig)
+{
+    (void)sig;
+    interrupt_flag = 1;
+}
+
+static int interrupt_tick(void *ud, uint64_t work)
+{
+    (void)work;
+    if (!interrupt_flag)
+        return 0;
+    RsCtx *rs = ud;
+    snprintf(rs->err, sizeof rs->err, "interrupted (Ctrl-C)");
+    return RS_TICK_REASON;
+}
+
 /* Every run of code goes through here: typed, loaded or replayed. */
 static int repl_exec(Interp *I, const char *name, const char *text, size_t len)
 {
-    return interp_run(I, name, text, len, true);
+    struct sigaction sa, old;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_interrupt;
+    sigemptyset(&sa.sa_mask);
+    interrupt_flag = 0;
+    RsTickFn old_tick = I->rs.tick;
+    void *old_ud = I->rs.tick_ud;
+    I->rs.tick = interrupt_tick;
+    I->rs.tick_ud = &I->rs;
+    sigaction(SIGINT, &sa, &old);
+    int rc = interp_run(I, name, text, len, true);
+    sigaction(SIGINT, &old, NULL);
+    if (interrupt_flag && isatty(STDIN_FILENO))
+        fputc('\n', stderr); /* after the terminal's ^C */
+    I->rs.tick = old_tick;
+    I->rs.tick_ud = old_ud;
+    return rc;
 }
 
 static bool accept(Repl *R, const char *name, const char *text, size_t len, const char *dir)

@@ -201,10 +201,12 @@ int rs_check(RsCtx *ctx)
     ctx->step_rem %= 64;
     if (check_limits(ctx) != RS_OK)
         return RS_STOP;
-    if (ctx->tick && ctx->tick(ctx->tick_ud, w)) {
+    int why = ctx->tick ? ctx->tick(ctx->tick_ud, w) : 0;
+    if (why) {
         ctx->stopped = 1;
         ctx->limit = RS_LIMIT_NONE;
-        snprintf(ctx->err, sizeof ctx->err, "stopped");
+        if (why != RS_TICK_REASON)
+            snprintf(ctx->err, sizeof ctx->err, "stopped");
         return RS_STOP;
     }
     return RS_OK;

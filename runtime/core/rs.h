@@ -31,8 +31,10 @@ typedef void *(*RsAllocFn)(void *ud, void *ptr, size_t osize, size_t nsize);
 
 /* Work hook: called at every check of the limits (see rs_tick) with the
  * work counted since the last call (pixels, triangles, iterations).
- * Nonzero means stop (a stop request: ctx->err becomes "stopped"). */
+ * Nonzero means stop (a stop request: ctx->err becomes "stopped"), except
+ * RS_TICK_REASON: stop with the reason the hook wrote into ctx->err. */
 typedef int (*RsTickFn)(void *ud, uint64_t work);
+#define RS_TICK_REASON 2
 
 /* The limits a run can reach; rs_limit_name gives the name reports use. */
 typedef enum RsLimit {

@@ -1,7 +1,7 @@
 # The REPL on a real terminal (tmux): multi-line input, an error and the
 # session going on, help(circle), the half-block picture of a known 4x4
 # canvas cell by cell, :undo taking a drawing back on the screen, Ctrl-C
-# dropping the statement being typed, tab completion of a named argument,
+# dropping the statement being typed, Ctrl-C stopping a running one, tab completion of a named argument,
 # and the history kept from one session to the next in $HOME.
 . "$(dirname "$0")/lib.sh"
 command -v tmux >/dev/null || { echo "FAIL: tmux is missing (tools/test.sh installs it)"; exit 1; }
@@ -54,6 +54,19 @@ tmux_keys ':undo' Enter
 tmux_wait 'undone: putpixel(0, 0, RED); putpixel(1, 1, WHITE)'
 expect_cells 'undone: putpixel' "0,0,0/0,0,0 0,0,0/0,0,0 0,0,0/0,0,0 0,0,0/0,0,0
 0,0,0/0,0,0 0,0,0/0,0,0 0,0,0/0,0,0 0,0,0/0,0,0"
+
+# Ctrl-C stops a statement that runs (an endless loop, a long fill); the
+# session and its variables go on
+tmux_keys C-l 'let kept = 5' Enter 'while true { kept = kept }' Enter
+sleep 0.5
+tmux_keys C-c
+tmux_wait 'error: interrupted (Ctrl-C)'
+tmux_keys 'canvas(3000, 3000); for i in range(100000) { gaussian_blur(20) }' Enter
+sleep 0.5
+tmux_keys C-c
+tmux_wait 'gaussian_blur'
+tmux_keys 'print(kept * 2)' Enter
+tmux_wait '10'
 
 # Ctrl-C drops the unfinished statement; the next one runs alone
 tmux_keys C-l 'if true {' Enter 'print("dropped")'
