@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.17)
 project(gfxlab VERSION 0.1.0 LANGUAGES C)
+include(GNUInstallDirs)
 
 set(CMAKE_C_STANDARD 17)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -15,6 +16,13 @@ option(GFX_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # Same output bytes at every optimization level and with every compiler.
 add_compile_options(-ffp-contract=off -fno-fast-math)
 add_compile_definitions(_POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
+# Installed files never name the source or build tree: __FILE__ and the
+# debug information say interp/eval.c, not the checkout's absolute path.
+add_compile_options(-ffile-prefix-map=${CMAKE_SOURCE_DIR}/=
+                    -ffile-prefix-map=${CMAKE_BINARY_DIR}/=)
+# A program in this build tree finds the source tree (the sample images, the
+# Turbo C headers) through this file beside it (runtime/core/where.h).
+file(WRITE ${CMAKE_BINARY_DIR}/gfxlab-source-tree "${CMAKE_SOURCE_DIR}\n")
 if(GFX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
@@ -49,8 +57,21 @@ target_include_directories(gfx_runtime PUBLIC ${CMAKE_SOURCE_DIR}/runtime)
 target_compile_options(gfx_runtime PRIVATE ${GFX_WARN})
 target_link_libraries(gfx_runtime PUBLIC PNG::PNG ZLIB::ZLIB GIF::GIF JPEG::JPEG
                       Freetype::Freetype m)
-target_compile_definitions(gfx_runtime PRIVATE
-  GFX_DEFAULT_FONT_DIR="/usr/share/fonts/truetype/dejavu")
+# Where the text builtins find DejaVu (Debian: fonts-dejavu-core); elsewhere
+# fontconfig says where DejaVuSans.ttf is.
+set(GFX_FONT_DIR_DEFAULT /usr/share/fonts/truetype/dejavu)
+if(NOT EXISTS ${GFX_FONT_DIR_DEFAULT}/DejaVuSans.ttf)
+  find_program(GFX_FC_MATCH fc-match)
+  if(GFX_FC_MATCH)
+    execute_process(COMMAND ${GFX_FC_MATCH} -f "%{file}" "DejaVu Sans:style=Book"
+                    OUTPUT_VARIABLE fc_file ERROR_QUIET)
+    if(fc_file MATCHES "/DejaVuSans\\.ttf$")
+      get_filename_component(GFX_FONT_DIR_DEFAULT ${fc_file} DIRECTORY)
+    endif()
+  endif()
+endif()
+set(GFX_FONT_DIR ${GFX_FONT_DIR_DEFAULT} CACHE PATH "Folder of the DejaVu TrueType fonts")
+target_compile_definitions(gfx_runtime PRIVATE GFX_DEFAULT_FONT_DIR="${GFX_FONT_DIR}")
 include(${CMAKE_SOURCE_DIR}/runtime/bgi/stroke_fonts.cmake)
 
 # ---- grammar/: scanner, parser, AST ----
@@ -96,3 +117,6 @@ endif()
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bgi)
+
+# ---- install rules, man pages, completion and the Debian package ----
+include(${CMAKE_SOURCE_DIR}/cmake/install.cmake)

@@ -11,35 +11,64 @@ target_include_directories(gfxbgi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(gfxbgi PRIVATE ${GFX_WARN})
 target_link_libraries(gfxbgi PUBLIC gfx_runtime)
 
-# gfxcc: it knows where the headers and libraries are (the build tree, or
-# ../share/gfxlab and ../lib/gfxlab beside an installed gfxcc).
+# The installed library, from the same objects: libgfxbgi.a with the runtime
+# in it (one archive to link) and libgfxbgi.so, which hides the runtime's
+# symbols and shows only the C API. Both are position-independent.
+set_target_properties(gfx_runtime gfxbgi PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(gfx_runtime PRIVATE -fno-semantic-interposition)
+target_compile_options(gfxbgi PRIVATE -fno-semantic-interposition)
+add_library(gfxbgi_static STATIC $<TARGET_OBJECTS:gfxbgi> $<TARGET_OBJECTS:gfx_runtime>)
+add_library(gfxbgi_shared SHARED $<TARGET_OBJECTS:gfxbgi>)
+target_link_libraries(gfxbgi_shared PRIVATE gfx_runtime)
+target_link_options(gfxbgi_shared PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+foreach(lib gfxbgi_static gfxbgi_shared)
+  set_target_properties(${lib} PROPERTIES OUTPUT_NAME gfxbgi
+    ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+endforeach()
+set_target_properties(gfxbgi_shared PROPERTIES VERSION ${PROJECT_VERSION}
+                      SOVERSION ${PROJECT_VERSION_MAJOR} EXPORT_NAME gfxbgi)
+set_target_properties(gfxbgi_static PROPERTIES EXPORT_NAME gfxbgi_static)
+foreach(lib gfxbgi_static gfxbgi_shared)
+  target_include_directories(${lib} INTERFACE
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gfxlab>)
+endforeach()
+
+# The libraries the runtime links, by the names their run-time packages
+# install (-l:libpng16.so.16, not the -dev package's libpng.so): what gfxcc,
+# the pkg-config file and the CMake package link a static libgfxbgi.a with.
+include(${CMAKE_SOURCE_DIR}/cmake/sonames.cmake)
+gfx_runtime_link_names(GFX_BGI_LINK_NAMES)
+target_link_libraries(gfxbgi_static INTERFACE ${GFX_BGI_LINK_NAMES})
+
+# gfxcc finds its headers and library relative to its own folder: beside an
+# installed gfxcc (wherever the tree is copied), or in the build tree
+# through the file gfxlab-source-tree (runtime/core/where.h).
 file(GLOB GFXCC_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gfxcc/*.c)
 add_executable(gfxcc ${GFXCC_SRC})
 set_target_properties(gfxcc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_options(gfxcc PRIVATE ${GFX_WARN})
 target_include_directories(gfxcc PRIVATE ${CMAKE_SOURCE_DIR}/runtime)
-set(GFXCC_LINK ${PNG_LIBRARIES} ${ZLIB_LIBRARIES} ${GIF_LIBRARIES} ${JPEG_LIBRARIES}
-    ${FREETYPE_LIBRARIES})
-list(JOIN GFXCC_LINK "|" GFXCC_LINK)
+list(JOIN GFX_BGI_LINK_NAMES "|" GFXCC_LINK)
 set(GFXCC_SAN "")
 if(GFX_SANITIZE)
   set(GFXCC_SAN "-fsanitize=address,undefined")
 endif()
+file(RELATIVE_PATH GFXCC_REL_INCLUDE /root/${CMAKE_INSTALL_BINDIR}
+     /root/${CMAKE_INSTALL_INCLUDEDIR}/gfxlab)
+file(RELATIVE_PATH GFXCC_REL_LIB /root/${CMAKE_INSTALL_BINDIR}
+     /root/${CMAKE_INSTALL_LIBDIR}/libgfxbgi.a)
 target_compile_definitions(gfxcc PRIVATE
   GFXCC_VERSION="${PROJECT_VERSION}"
-  GFXCC_INCLUDE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/include"
-  GFXCC_LIB_BGI="$<TARGET_FILE:gfxbgi>"
-  GFXCC_LIB_RUNTIME="$<TARGET_FILE:gfx_runtime>"
+  GFXCC_REL_INCLUDE="${GFXCC_REL_INCLUDE}"
+  GFXCC_REL_LIB="${GFXCC_REL_LIB}"
   GFXCC_LINK_LIBS="${GFXCC_LINK}"
   GFXCC_SAN_FLAGS="${GFXCC_SAN}"
   GFXCC_SANITIZED=$<BOOL:${GFX_SANITIZE}>)
-# the sha256 of the report comes from the runtime's core
+# the sha256 of the report and the paths come from the runtime's core
 target_link_libraries(gfxcc PRIVATE gfx_runtime)
-add_dependencies(gfxcc gfxbgi)
-
-install(TARGETS gfxcc RUNTIME DESTINATION bin)
-install(TARGETS gfxbgi gfx_runtime ARCHIVE DESTINATION lib/gfxlab)
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION share/gfxlab/include)
+add_dependencies(gfxcc gfxbgi_static)
 
 # A Turbo C style lab program (see example_lab1.c).
 add_executable(bgi_example_lab1 ${CMAKE_CURRENT_SOURCE_DIR}/example_lab1.c)

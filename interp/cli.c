@@ -6,6 +6,7 @@
 #include "builtins.h"
 #include "diag.h"
 #include "interp.h"
+#include "version.h"
 #include "codec/png_io.h"
 
 #include <errno.h>
@@ -45,7 +46,7 @@ static const char usage_text[] =
     "  --list-builtins     list every builtin function (--markdown for docs/builtins.md)\n"
     "  -q, --quiet         no notes on standard error\n"
     "  -h, --help          this help\n"
-    "  --version           print the version\n"
+    "  --version           print the version and the libraries it was built with\n"
     "\n"
     "exit status: 0 ok, 64 usage error, 65 syntax error, 70 runtime error or limit,\n"
     "74 input/output error.\n"
@@ -518,7 +519,7 @@ int gfx_main(int argc, char **argv)
             return EXIT_OK;
         }
         if (strcmp(argv[i], "--version") == 0) {
-            printf("gfxlab %s\n", GFX_VERSION);
+            gfx_write_version(stdout);
             return EXIT_OK;
         }
     }

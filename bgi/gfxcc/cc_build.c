@@ -5,6 +5,8 @@
  * is a symbolic link to the file it means. */
 #include "gfxcc.h"
 
+#include "core/where.h"
+
 #include <ctype.h>
 #include <dirent.h>
 #include <errno.h>
@@ -18,14 +20,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#ifndef GFXCC_INCLUDE_DIR
-#define GFXCC_INCLUDE_DIR ""
+/* From the folder of an installed gfxcc to its headers and its library
+ * (set by the build from the install layout). */
+#ifndef GFXCC_REL_INCLUDE
+#define GFXCC_REL_INCLUDE "../include/gfxlab"
 #endif
-#ifndef GFXCC_LIB_BGI
-#define GFXCC_LIB_BGI ""
-#endif
-#ifndef GFXCC_LIB_RUNTIME
-#define GFXCC_LIB_RUNTIME ""
+#ifndef GFXCC_REL_LIB
+#define GFXCC_REL_LIB "../lib/libgfxbgi.a"
 #endif
 #ifndef GFXCC_LINK_LIBS
 #define GFXCC_LINK_LIBS "-lpng|-lz|-lgif|-ljpeg|-lfreetype"
@@ -69,32 +70,27 @@ static bool exists(const char *path)
 
 /* {====== Paths ======} */
 
-static bool installed_layout(CcPaths *p)
+/* The headers under inc_dir/inc_rel (graphics.h among them) and the
+ * library lib_dir/lib_rel, if both are there. */
+static bool layout(CcPaths *p, const char *inc_dir, const char *inc_rel, const char *lib_dir,
+                   const char *lib_rel)
 {
-    char exe[PATH_MAX];
-    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (n <= 0)
-        return false;
-    exe[n] = 0;
-    char *slash = strrchr(exe, '/');
-    if (!slash)
-        return false;
-    *slash = 0;
-    fmt(p->include, sizeof p->include, "%s/../share/gfxlab/include", exe);
-    fmt(p->lib_bgi, sizeof p->lib_bgi, "%s/../lib/gfxlab/libgfxbgi.a", exe);
-    fmt(p->lib_runtime, sizeof p->lib_runtime, "%s/../lib/gfxlab/libgfx_runtime.a", exe);
     char probe[4200];
-    fmt(probe, sizeof probe, "%s/graphics.h", p->include);
-    return exists(probe) && exists(p->lib_bgi) && exists(p->lib_runtime);
+    return rs_find_under(inc_dir, inc_rel, true, p->include, sizeof p->include) &&
+           fmt(probe, sizeof probe, "%s/graphics.h", p->include) && exists(probe) &&
+           rs_find_under(lib_dir, lib_rel, false, p->lib, sizeof p->lib);
 }
 
-void cc_find_paths(CcPaths *p)
+bool cc_find_paths(CcPaths *p)
 {
-    if (installed_layout(p))
-        return;
-    fmt(p->include, sizeof p->include, "%s", GFXCC_INCLUDE_DIR);
-    fmt(p->lib_bgi, sizeof p->lib_bgi, "%s", GFXCC_LIB_BGI);
-    fmt(p->lib_runtime, sizeof p->lib_runtime, "%s", GFXCC_LIB_RUNTIME);
+    char exe[PATH_MAX], src[PATH_MAX];
+    memset(p, 0, sizeof *p);
+    if (!rs_exe_dir(exe, sizeof exe))
+        return false;
+    /* a build tree: the headers in its source tree, the library it built */
+    if (rs_source_dir(src, sizeof src))
+        return layout(p, src, "bgi/include", exe, "lib/libgfxbgi.a");
+    return layout(p, exe, GFXCC_REL_INCLUDE, exe, GFXCC_REL_LIB);
 }
 
 bool cc_is_cxx(const CcOptions *o)
@@ -477,8 +473,7 @@ static int link_step(const CcOptions *o, const CcPaths *p, const char *obj, cons
     push(argv, &n, obj);
     for (int i = 0; i < o->ncc_args && n < 100; i++)
         push(argv, &n, o->cc_args[i]);
-    push(argv, &n, p->lib_bgi);
-    push(argv, &n, p->lib_runtime);
+    push(argv, &n, p->lib);
     fmt(links, sizeof links, "%s", GFXCC_LINK_LIBS);
     for (char *t = strtok(links, "|"); t && n < 150; t = strtok(NULL, "|"))
         push(argv, &n, t);
@@ -500,6 +495,12 @@ static int link_step(const CcOptions *o, const CcPaths *p, const char *obj, cons
 int cc_build(const CcOptions *o, const CcPaths *p, const char *dir, const char *exe, CcError *e)
 {
     memset(e, 0, sizeof *e);
+    if (!p->include[0] || !p->lib[0]) {
+        fmt(e->message, sizeof e->message,
+            "graphics.h or libgfxbgi.a is missing: they belong in %s and %s beside gfxcc's "
+            "folder", GFXCC_REL_INCLUDE, GFXCC_REL_LIB);
+        return CC_IO;
+    }
     bool cxx = cc_is_cxx(o);
     CcScan sc;
     if (cc_scan_file(o->source, &sc, e->message, sizeof e->message) != 0)

@@ -71,14 +71,17 @@ char *cc_hoist_for(const char *path);
 
 /* {====== cc_build.c ======} */
 
-/* Where gfxcc's headers and libraries are (the build tree or the install). */
+/* Where gfxcc's headers and library are: beside an installed gfxcc, at
+ * fixed paths relative to its folder (so a copied tree works too), or for
+ * a gfxcc in a build tree, the source tree's bgi/include and the build's
+ * lib/libgfxbgi.a. */
 typedef struct CcPaths {
-    char include[4096];        /* bgi/include */
-    char lib_bgi[4096];        /* libgfxbgi.a */
-    char lib_runtime[4096];    /* libgfx_runtime.a */
+    char include[4096];        /* graphics.h, conio.h, ... */
+    char lib[4096];            /* libgfxbgi.a with the runtime in it */
 } CcPaths;
 
-void cc_find_paths(CcPaths *p);
+/* false if they are not there (both fields are then ""). */
+bool cc_find_paths(CcPaths *p);
 
 /* Is the source C++ (.cpp, .CPP, .cxx, .cc; upper-case .C is DOS's C)? */
 bool cc_is_cxx(const CcOptions *o);
