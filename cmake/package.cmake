@@ -27,9 +27,14 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT) # gfxlab_0.1.0_amd64.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-# libgfxbgi.so.0: a shlibs file and the ldconfig trigger
-set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
-set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS_POLICY ">=")
+# libgfxbgi.so.0: a shlibs file (what a package built against it depends
+# on) and the ldconfig trigger, instead of maintainer scripts calling it
+set(GFX_DEB_CONTROL ${CMAKE_BINARY_DIR}/pkg/debian)
+file(WRITE ${GFX_DEB_CONTROL}/shlibs
+  "libgfxbgi ${PROJECT_VERSION_MAJOR} gfxlab (>= ${PROJECT_VERSION})\n")
+file(WRITE ${GFX_DEB_CONTROL}/triggers "activate-noawait ldconfig\n")
+set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${GFX_DEB_CONTROL}/shlibs ${GFX_DEB_CONTROL}/triggers)
+set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 # The text builtins' fonts; gfxcc's compilers (g++ brings libc6-dev and
 # libstdc++'s headers) and the isolation of its --sandbox.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core")

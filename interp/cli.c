@@ -27,6 +27,7 @@ static const char usage_text[] =
     "       gfxlab                     interactive prompt (REPL)\n"
     "\n"
     "options:\n"
+    "  -e CODE             run CODE instead of a script file\n"
     "  -o, --out DIR       write output files to DIR (created if missing; default: .)\n"
     "  -D NAME=VALUE       define NAME for the script; a top-level 'let NAME = ...'\n"
     "                      keeps this value (VALUE: number, true/false, #colour or text)\n"

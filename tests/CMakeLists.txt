@@ -51,3 +51,12 @@ foreach(script ${GFX_SH_TESTS})
   add_test(NAME cli/${name} COMMAND sh ${script} $<TARGET_FILE:gfxlab> ${CMAKE_SOURCE_DIR}
            ${CMAKE_CURRENT_BINARY_DIR}/cli-out/${name})
 endforeach()
+
+# Installed like real software: the install tree on its own, the manual
+# pages, the bash completion (tests/install/*.sh BUILD SRC OUT).
+file(GLOB GFX_INSTALL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/install/*.sh)
+foreach(script ${GFX_INSTALL_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME install/${name} COMMAND bash ${script} ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+           ${CMAKE_CURRENT_BINARY_DIR}/install-out/${name})
+endforeach()

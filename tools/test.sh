@@ -3,9 +3,10 @@
 # (unit tests, language tests, CLI tests, examples) with ctest.
 # Besides the build's packages the tests use headless Chromium (the web
 # page test), tidy (HTML5 validation) and ImageMagick (an independent GIF
-# reader), installed here when missing.
+# reader), and man-db (the manual pages must render without a warning),
+# installed here when missing.
 set -eu
 . "$(dirname "$0")/setup.sh"
-need_pkgs chromium /usr/bin/chromium  tidy tidy  imagemagick identify
+need_pkgs chromium /usr/bin/chromium  tidy tidy  imagemagick identify  man-db man
 cd "$GFX_BUILD"
 ctest --output-on-failure -j "$JOBS" "$@"

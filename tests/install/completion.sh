@@ -1,0 +1,53 @@
+#!/bin/bash
+# completion.sh BUILD SRC OUT: the bash completion made at build time
+# completes options, option arguments, scripts, Turbo C programs and
+# builtin names inside -e CODE.
+set -u
+BUILD=$1 SRC=$2 OUT=$3
+rm -rf "$OUT"; mkdir -p "$OUT/dir" && cd "$OUT" || exit 1
+touch lab.gfx notes.txt prog.c PROG.CPP
+fails=0
+# comp WORDS...: COMPREPLY for completing the last word, one per line, sorted
+comp() {
+    local fn=_gfxlab
+    [[ $1 == gfxcc ]] && fn=_gfxcc
+    COMP_WORDS=("$@")
+    COMP_CWORD=$(($# - 1))
+    COMPREPLY=()
+    $fn
+    printf '%s\n' "${COMPREPLY[@]}" | sort
+}
+expect() { # expect "EXPECTED LINES" WORDS...: the last word is being completed
+    local want=$1 got
+    shift
+    got=$(comp "$@")
+    if [[ "$got" != "$want" ]]; then
+        echo "FAIL: completing '$*'"; echo "  expected: $(echo $want)"; echo "  got:      $(echo $got)"
+        fails=$((fails + 1))
+    fi
+}
+# shellcheck source=/dev/null
+. "$BUILD/completion/gfxlab" || { echo "FAIL: the completion does not load"; exit 1; }
+expect "--max-side
+--max-steps" 'gfxlab' '--max-s'
+expect "--version" 'gfxlab' '--ve'
+expect "dir" 'gfxlab' '-o' 'd'
+expect "lab.gfx" 'gfxlab' 'la'
+expect "notes.txt" 'gfxlab' '--report' 'n'
+expect "" 'gfxlab' '--max-steps' ''
+expect "circle
+circle_midpoint" 'gfxlab' '-e' 'circ'
+expect "putpixel" 'gfxlab' '-e' 'putpix'
+expect "SOLID_FILL" 'gfxlab' '-e' 'SOLID_F'
+expect "print(sqrt" 'gfxlab' '-e' 'print(sqr'
+expect "" 'gfxlab' '-e' 'no_such_builtin_x'
+expect "--key-idle
+--keys
+--keys-file" 'gfxcc' '--ke'
+expect "prog.c" 'gfxcc' 'p'
+expect "PROG.CPP" 'gfxcc' 'P'
+expect "dir" 'gfxcc' '--run' 'prog.c' '-o' 'd'
+for s in "${_gfxlab_subcommands[@]}"; do
+    comp gfxlab "${s:0:2}" | grep -qx "$s" || { echo "FAIL: subcommand $s"; fails=$((fails + 1)); }
+done
+[ "$fails" -eq 0 ] && echo "ok" || { echo "$fails failure(s)"; exit 1; }
