@@ -3,7 +3,7 @@
 # completes options, option arguments, scripts, Turbo C programs and
 # builtin names inside -e CODE.
 set -u
-BUILD=$1 SRC=$2 OUT=$3
+BUILD=$(cd "$1" && pwd) SRC=$2 OUT=$3
 rm -rf "$OUT"; mkdir -p "$OUT/dir" && cd "$OUT" || exit 1
 touch lab.gfx notes.txt prog.c PROG.CPP
 fails=0

@@ -3,7 +3,7 @@
 # render without a warning, and say everything --help and the builtin
 # tables say: every option, every subcommand, every builtin function.
 set -u
-BUILD=$1 SRC=$2 OUT=$3
+BUILD=$(cd "$1" && pwd) SRC=$2 OUT=$3
 rm -rf "$OUT"; mkdir -p "$OUT"
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
