@@ -16,10 +16,6 @@ option(GFX_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # Same output bytes at every optimization level and with every compiler.
 add_compile_options(-ffp-contract=off -fno-fast-math)
 add_compile_definitions(_POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
-# Installed files never name the source or build tree: __FILE__ and the
-# debug information say interp/eval.c, not the checkout's absolute path.
-add_compile_options(-ffile-prefix-map=${CMAKE_SOURCE_DIR}/=
-                    -ffile-prefix-map=${CMAKE_BINARY_DIR}/=)
 # A program in this build tree finds the source tree (the sample images, the
 # Turbo C headers) through this file beside it (runtime/core/where.h).
 file(WRITE ${CMAKE_BINARY_DIR}/gfxlab-source-tree "${CMAKE_SOURCE_DIR}\n")

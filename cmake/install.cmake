@@ -5,6 +5,14 @@
 # relative to their own folder (runtime/core/where.h).
 include(CMakePackageConfigHelpers)
 
+# What is installed never names the source or build tree: __FILE__ and the
+# debug information of its code say interp/eval.c, not the checkout's
+# absolute path (the tests, which are not installed, keep theirs).
+foreach(target gfx_runtime gfx_generated gfx_grammar gfx_interp gfxlab gfxbgi gfxcc)
+  target_compile_options(${target} PRIVATE -ffile-prefix-map=${CMAKE_SOURCE_DIR}/=
+                         -ffile-prefix-map=${CMAKE_BINARY_DIR}/=)
+endforeach()
+
 set(GFX_DATA_DEST ${CMAKE_INSTALL_DATADIR}/gfxlab)
 set(GFX_CMAKE_DEST ${CMAKE_INSTALL_LIBDIR}/cmake/gfxlab)
 
