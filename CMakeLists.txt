@@ -92,6 +92,15 @@ add_library(gfx_interp STATIC ${GFX_INTERP_SRC})
 target_include_directories(gfx_interp PUBLIC ${CMAKE_SOURCE_DIR}/interp)
 target_compile_options(gfx_interp PRIVATE ${GFX_WARN})
 target_compile_definitions(gfx_interp PRIVATE GFX_VERSION="${PROJECT_VERSION}")
+# The sample images every script may load by name (load("coffee.png")):
+# in a build tree the source tree's copy (found through gfxlab-source-tree),
+# else the data folder relative to the installed gfxlab, else where it was
+# to be installed; $GFX_SAMPLES overrides them (interp_samples_dir).
+file(RELATIVE_PATH GFX_SAMPLES_REL ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/gfxlab/samples)
+target_compile_definitions(gfx_interp PRIVATE
+  GFX_SAMPLES_REL="${GFX_SAMPLES_REL}"
+  GFX_SAMPLES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/gfxlab/samples")
 target_link_libraries(gfx_interp PUBLIC gfx_grammar gfx_runtime Threads::Threads)
 if(EDIT_LIBRARY AND EDIT_INCLUDE_DIR)
   target_compile_definitions(gfx_interp PRIVATE GFX_HAVE_EDITLINE=1)

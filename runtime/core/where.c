@@ -40,13 +40,26 @@ bool rs_find_under(const char *dir, const char *rel, bool want_dir, char *buf, s
     return k > 0 && (size_t)k < cap;
 }
 
-bool rs_source_dir(char *buf, size_t cap)
+/* The marker beside the program, or one folder up (the test programs in
+ * the build tree's subfolders). */
+static FILE *open_marker(void)
 {
-    char dir[PATH_MAX], file[PATH_MAX + 32], line[PATH_MAX];
+    char dir[PATH_MAX], file[PATH_MAX + 32];
     if (!rs_exe_dir(dir, sizeof dir))
-        return false;
+        return NULL;
     snprintf(file, sizeof file, "%s/" SOURCE_TREE_FILE, dir);
     FILE *f = fopen(file, "r");
+    if (!f) {
+        snprintf(file, sizeof file, "%s/../" SOURCE_TREE_FILE, dir);
+        f = fopen(file, "r");
+    }
+    return f;
+}
+
+bool rs_source_dir(char *buf, size_t cap)
+{
+    char line[PATH_MAX];
+    FILE *f = open_marker();
     if (!f)
         return false;
     bool ok = fgets(line, sizeof line, f) != NULL;

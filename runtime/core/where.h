@@ -19,8 +19,9 @@
 bool rs_exe_dir(char *buf, size_t cap);
 
 /* For a program in a build tree, the source tree it was built from (the
- * first line of gfxlab-source-tree beside the program, if it names a
- * folder) into buf. false for an installed program. */
+ * first line of gfxlab-source-tree beside the program or in the folder
+ * above it, if it names a folder) into buf. false for an installed
+ * program. */
 bool rs_source_dir(char *buf, size_t cap);
 
 /* dir/rel into buf, with links and '..' resolved, if it exists and is a

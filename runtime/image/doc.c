@@ -74,9 +74,13 @@ static int insert_at(RsCtx *ctx, ImgDoc *d, ImgLayer *l, int at)
     return RS_OK;
 }
 
-/* A new layer name must be non-empty and not taken. */
+/* A new layer needs room under IMG_MAX_LAYERS and a name that is
+ * non-empty and not taken. */
 static int check_new_name(RsCtx *ctx, const ImgDoc *d, const char *name)
 {
+    if (d->nlayers >= IMG_MAX_LAYERS)
+        return rs_fail_limit(ctx, RS_LIMIT_LAYERS, "the document has %d layers, the most it may "
+                             "have", IMG_MAX_LAYERS);
     if (!name || !*name)
         return rs_fail(ctx, "a layer name must not be empty");
     if (img_doc_find(d, name) >= 0)
@@ -113,6 +117,7 @@ ImgDoc *img_doc_new(RsCtx *ctx, int w, int h)
         return NULL;
     d->w = w;
     d->h = h;
+    d->ctx = ctx;
     rs_palette_default(&d->pal);
     cs_mode_defaults(&d->mode, CS_MODE_RGB);
     ImgLayer *bg = layer_new(ctx, w, h, "background");
@@ -229,6 +234,7 @@ void img_doc_canvas(ImgDoc *d, RsCanvas *c)
         img_doc_mask_canvas(d, l, c);
     else
         rs_canvas_init(c, l->img, l->index, (size_t)d->w, &d->pal);
+    c->work = d->ctx;
 }
 
 void img_doc_set_palette_rgb(ImgDoc *d, int i, const uint8_t rgb[3])

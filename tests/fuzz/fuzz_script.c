@@ -67,12 +67,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         return 0;
     FILE *devnull = fopen("/dev/null", "w");
     I->out = devnull;
-    I->sandbox = true;
+    /* sandboxed: saves land in the scratch folder, reads come from the
+     * data folder (images, meshes, a font) */
     const char *in = getenv("GFX_FUZZ_DATA");
-    free(I->out_dir);
-    I->out_dir = strdup(out_dir());
-    free(I->script_dir);
-    I->script_dir = strdup(in && in[0] ? in : out_dir());
+    if (interp_set_files(I, out_dir(), in && in[0] ? in : out_dir(), true) != 0) {
+        interp_free(I);
+        fclose(devnull);
+        return 0;
+    }
     interp_run(I, "<fuzz>", (const char *)data, size, false);
     interp_free(I);
     fclose(devnull);
