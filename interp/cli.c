@@ -9,6 +9,8 @@
 #include "interp.h"
 #include "version.h"
 #include "codec/png_io.h"
+#include "view.h"
+#include "window.h"
 
 #include <errno.h>
 #include <math.h>
@@ -43,6 +45,11 @@ static const char usage_text[] =
     "                      error, limits, every file written, stdout), whatever happens\n"
     "  --frame N           render only frame N of a timeline, as a PNG (the script's own\n"
     "                      saves write nothing)\n"
+    "  --watch             run FILE again whenever it is saved; show each picture or error\n"
+    "  --window            show the picture in a window (with a script, the REPL or --watch)\n"
+    "  --preview FILE      REPL and --watch: rewrite the PNG FILE after each change\n"
+    "                      instead of showing the picture in the terminal\n"
+    "  --no-preview        REPL and --watch: no pictures in the terminal\n"
     "limits (a run that reaches one stops with exit status 70):\n"
     "  --max-cpu SECONDS   CPU time of the run (default: none; [sandbox] 10)\n"
     "  --max-time SECONDS  wall time (default: none; [sandbox] 10 times the CPU limit)\n"
@@ -64,7 +71,8 @@ static const char usage_text[] =
     "exit status: 0 ok, 64 usage error, 65 syntax error, 70 runtime error or limit,\n"
     "74 input/output error.\n"
     "A script that saves nothing but draws leaves NAME.png (NAME: the script's file\n"
-    "name, 'out' for -e and standard input) in the output directory.\n";
+    "name, 'out' for -e and standard input) in the output directory; one that fails\n"
+    "after drawing leaves NAME.error.png, the picture as far as it got.\n";
 
 /* {====== Option parsing ======} */
 
@@ -150,6 +158,10 @@ static int parse_option(Options *o, int argc, char **argv, int *i)
         if (!next)
             return bad_usage(o, "option %s needs a file name", a);
         o->report = next;
+    } else if (strcmp(a, "--preview") == 0) {
+        if (!next)
+            return bad_usage(o, "option %s needs a file name", a);
+        o->preview = next;
     } else if (strcmp(a, "-D") == 0) {
         int rc = parse_define(o, next);
         if (rc)
@@ -181,6 +193,12 @@ static bool parse_flag(Options *o, const char *a)
         o->repl = true;
     else if (strcmp(a, "--sandbox") == 0)
         o->sandbox = true;
+    else if (strcmp(a, "--watch") == 0)
+        o->watch = true;
+    else if (strcmp(a, "--window") == 0)
+        o->window = true;
+    else if (strcmp(a, "--no-preview") == 0)
+        o->no_preview = true;
     else
         return false;
     return true;
@@ -198,6 +216,23 @@ static const char *find_report(int argc, char **argv)
                  strcmp(argv[i], "--out") == 0 || strcmp(argv[i], "-D") == 0)
             i++; /* their values are not options */
     return r;
+}
+
+/* --watch, --window: what they need and what they do not go with. */
+static int check_live_options(Options *o)
+{
+    if (o->watch && (!o->script || strcmp(o->script, "-") == 0))
+        return bad_usage(o, "--watch needs a script file to watch%s", "");
+    if ((o->watch || o->window) && o->sandbox)
+        return bad_usage(o, "%s is for working at your desk, not with --sandbox",
+                         o->watch ? "--watch" : "--window");
+    if (o->watch && (o->report || o->frame >= 0 || o->check_only))
+        return bad_usage(o, "--watch does not go with %s",
+                         o->report ? "--report" : o->frame >= 0 ? "--frame" : "--check");
+    if (o->window && !win_supported())
+        return bad_usage(o, "--window: this gfxlab was built without SDL2 (install libsdl2-dev "
+                         "and build again)%s", "");
+    return 0;
 }
 
 static int parse_args(Options *o, int argc, char **argv)
@@ -222,7 +257,7 @@ static int parse_args(Options *o, int argc, char **argv)
     }
     if (o->script && o->code)
         return bad_usage(o, "give either a script file or -e CODE, not both%s", "");
-    return 0;
+    return check_live_options(o);
 }
 
 void cli_resolve_limits(Options *o)
@@ -489,15 +524,39 @@ static int implicit_save(Interp *I, const Options *o, const char *name)
     return rc;
 }
 
+/* A script that failed after drawing leaves NAME.error.png: the picture as
+ * far as it got (not under --sandbox, whose outputs are what the script
+ * saved, nor for --frame, nor after a limit, past which a run writes
+ * nothing). */
+static void error_picture(Interp *I, const Options *o, const char *name)
+{
+    if (!drew(I) || !I->doc || o->sandbox || o->frame >= 0 || I->err.limit != RS_LIMIT_NONE)
+        return;
+    char stem[256], file[300], full[4400], err[300];
+    stem_of(name, stem, sizeof stem);
+    snprintf(file, sizeof file, "%s.error.png", stem);
+    cli_out_path(I, file, full, sizeof full);
+    I->files->implicit = true;
+    if (view_save_png(I, file, err, sizeof err) != RS_OK) {
+        diag_plain(stderr, "%s", err);
+        return;
+    }
+    if (!o->quiet)
+        fprintf(stderr, "gfxlab: wrote %s (the picture as far as the script got)\n", full);
+}
+
 static int run_source(Interp *I, const Options *o, const char *name, char *text, size_t len)
 {
     int rc = interp_run(I, name, text, len, false);
     fflush(I->out);
+    const char *stem = o->script && strcmp(o->script, "-") != 0 ? o->script : "out";
     if (rc) {
         diag_print(stderr, &I->err);
+        if (rc != EXIT_SYNTAX)
+            error_picture(I, o, stem);
         return rc;
     }
-    return implicit_save(I, o, o->script && strcmp(o->script, "-") != 0 ? o->script : "out");
+    return implicit_save(I, o, stem);
 }
 
 /* The script's text (o->script, "-" for standard input). */
@@ -588,7 +647,7 @@ static void anim_progress(void *ud, int done, int total)
     fflush(stderr);
 }
 
-static int setup(Interp *I, const Options *o)
+int cli_setup(Interp *I, const Options *o)
 {
     if (o->out_dir) {
         if (make_dir(o->out_dir) != 0)
@@ -617,26 +676,35 @@ static int setup(Interp *I, const Options *o)
     return 0;
 }
 
-static int run_what(Interp *I, Options *o)
+/* What the options ask for. The REPL may replace the interpreter (:reset,
+ * :undo), so it goes by address. */
+static int run_what(Interp **pI, Options *o)
 {
+    Interp *I = *pI;
     if (o->list_builtins) {
         bi_write_reference(I, stdout, o->markdown);
         return 0;
     }
-    if (o->code)
-        return run_source(I, o, "<-e>", (char *)o->code, strlen(o->code));
     if (o->script && o->check_only)
         return check_only(I, o);
-    if (o->script)
-        return run_file(I, o);
-    if (o->repl || isatty(0))
-        return cli_repl(I, o);
-    o->script = "-";
+    if (!o->code && !o->script && (o->repl || isatty(0)))
+        return cli_repl(pI, o);
+    if (!o->code && !o->script)
+        o->script = "-";
+    return o->window ? cli_run_window(I, o) : cli_run_script(I, o);
+}
+
+int cli_run_script(Interp *I, const Options *o)
+{
+    if (o->code)
+        return run_source(I, o, "<-e>", (char *)o->code, strlen(o->code));
     return run_file(I, o);
 }
 
 static int run_job(Options *o)
 {
+    if (o->watch)
+        return cli_watch(o);
     Interp *I = interp_new(&o->lim);
     if (!I) {
         if (o->result_fd >= 0)
@@ -648,9 +716,9 @@ static int run_job(Options *o)
     FILE *out = fopencookie(&oc, "w", io);
     if (out)
         I->out = out;
-    int rc = setup(I, o);
+    int rc = cli_setup(I, o);
     if (!rc)
-        rc = run_what(I, o);
+        rc = run_what(&I, o);
     fflush(I->out);
     if (oc.limit && oc.total > oc.limit && !o->quiet && o->result_fd < 0)
         fprintf(stderr, "gfxlab: printed output past %llu bytes was dropped (%llu bytes in all)\n",

@@ -3,6 +3,7 @@
 #include "builtins.h"
 #include "image/colorspace.h"
 #include "eval.h"
+#include "help.h"
 #include "xmath.h"
 
 #include <math.h>
@@ -564,6 +565,8 @@ const Builtin bi_core_table[] = {
     {"hsv", bi_hsv, "h:num, s:num, v:num, a:num?",
      "A colour from hue (degrees on the colour wheel: 0 red, 120 green, 240 blue), saturation and "
      "value (0..1)."},
+    {"help", bi_help, "topic:any?",
+     "Help on a builtin, constant or keyword: help(circle), help(\"for\"); help() lists them."},
     {NULL, NULL, NULL, NULL},
 };
 
