@@ -28,8 +28,9 @@ expect() { # expect "EXPECTED LINES" WORDS...: the last word is being completed
 }
 # shellcheck source=/dev/null
 . "$BUILD/completion/gfxlab" || { echo "FAIL: the completion does not load"; exit 1; }
-expect "--max-side
---max-steps" 'gfxlab' '--max-s'
+# the options come from --help: whatever it lists under --max-s
+expect "$("$BUILD/gfxlab" --help | grep -oE -- '--max-s[a-z-]*' | sort -u)" 'gfxlab' '--max-s'
+comp gfxlab --max-s | grep -qx -- --max-steps || { echo "FAIL: no --max-steps"; fails=$((fails + 1)); }
 expect "--version" 'gfxlab' '--ve'
 expect "dir" 'gfxlab' '-o' 'd'
 expect "lab.gfx" 'gfxlab' 'la'
