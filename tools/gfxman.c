@@ -10,8 +10,10 @@
  * `.\" gfxman: PART` with PART made from PROGRAM --help: synopsis (the
  * usage lines), text (the paragraphs between usage and options), options
  * (every option, under the help's own headings), exit (the exit-status
- * paragraph), notes (the paragraphs after it); with "builtins", also
- * builtins (every builtin function and constant).
+ * paragraph), notes (the paragraphs after it), subcommands (for each
+ * usage line "PROGRAM SUB ...", what PROGRAM SUB --help says, read the
+ * same way); with "builtins", also builtins (every builtin function and
+ * constant).
  * bash: copies the bash TEMPLATE to OUT, replacing the line
  * `# gfxman: words` with the words to complete: the options of both
  * programs (and of gfxlab's subcommands), which of them take a folder, a
@@ -210,6 +212,22 @@ static Help *parse_help(const Text *t)
     return h;
 }
 
+/* Subcommands: the usage lines whose first word after the program is a
+ * lowercase word ("gfxlab compare A B"). */
+static int subcommands(const Help *h, char names[][64], int cap)
+{
+    int n = 0;
+    for (int i = 0; i < h->usage.n && n < cap; i++) {
+        char cmd[1024], prog[64], word[64];
+        const char *u = h->usage.lines[i], *gap = strstr(u, "  ");
+        snprintf(cmd, sizeof cmd, "%.*s", gap ? (int)(gap - u) : (int)strlen(u), u);
+        if (sscanf(cmd, "%63s %63s", prog, word) == 2 &&
+            islower((unsigned char)word[0]) && strcmp(word, "options") != 0)
+            snprintf(names[n++], 64, "%s", word);
+    }
+    return n;
+}
+
 /* {====== roff ======} */
 
 /* Text as roff: backslashes and hyphens escaped, `code` in bold. */
@@ -404,6 +422,52 @@ static void man_builtins(FILE *f, const Text *md)
     }
 }
 
+/* The file name of a program path ("build/gfxlab" -> "gfxlab"). */
+static const char *program_name(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    return slash ? slash + 1 : path;
+}
+
+/* Each subcommand of the usage table ("gfxlab compare A B") with what its
+ * own --help says (PROGRAM SUB --help, the same shape as --help): its
+ * usage lines and every option. Nothing when there are none. */
+static void man_subcommands(FILE *f, const char *program, const Help *h)
+{
+    char subs[16][64];
+    int nsub = subcommands(h, subs, 16);
+    if (nsub)
+        fputs(".SH SUBCOMMANDS\n", f);
+    for (int i = 0; i < nsub; i++) {
+        char args[256];
+        snprintf(args, sizeof args, "%.63s --help", subs[i]);
+        Text st = run(program, args, false);
+        Help *sh = parse_help(&st);
+        fprintf(f, ".SS \"%s %s\"\n", program_name(program), subs[i]);
+        if (sh->usage.n) {
+            fputs(".nf\n", f);
+            man_synopsis(f, sh);
+            fputs(".fi\n", f);
+        }
+        if (sh->intro.n) {
+            fputs(".PP\n", f);
+            man_paragraphs(f, &sh->intro);
+        }
+        for (int k = 0; k < sh->nitems; k++) {
+            fputs(".TP\n", f);
+            roff_words(f, sh->items[k].term, false);
+            fputc('\n', f);
+            if (sh->items[k].desc[0])
+                roff_line(f, sh->items[k].desc);
+        }
+        if (sh->exit.n) {
+            fputs(".PP\nExit status: ", f);
+            man_paragraphs(f, &sh->exit);
+        }
+        free(sh);
+    }
+}
+
 static int make_man(const char *template, const char *out, const char *program, bool builtins)
 {
     Text help = run(program, "--help", true);
@@ -431,6 +495,8 @@ static int make_man(const char *template, const char *out, const char *program, 
             man_text(f, h);
         else if (strcmp(part, "options") == 0)
             man_options(f, h);
+        else if (strcmp(part, "subcommands") == 0)
+            man_subcommands(f, program, h);
         else if (strcmp(part, "exit") == 0)
             man_paragraphs(f, &h->exit);
         else if (strcmp(part, "notes") == 0)
@@ -472,22 +538,6 @@ static void bash_options(FILE *f, const char *var, const char *argvar, const Hel
         }
     }
     fputs(")\n", f);
-}
-
-/* Subcommands: the usage lines whose first word after the program is a
- * lowercase word ("gfxlab compare A B"). */
-static int subcommands(const Help *h, char names[][64], int cap)
-{
-    int n = 0;
-    for (int i = 0; i < h->usage.n && n < cap; i++) {
-        char cmd[1024], prog[64], word[64];
-        const char *u = h->usage.lines[i], *gap = strstr(u, "  ");
-        snprintf(cmd, sizeof cmd, "%.*s", gap ? (int)(gap - u) : (int)strlen(u), u);
-        if (sscanf(cmd, "%63s %63s", prog, word) == 2 &&
-            islower((unsigned char)word[0]) && strcmp(word, "options") != 0)
-            snprintf(names[n++], 64, "%s", word);
-    }
-    return n;
 }
 
 /* Every builtin function and constant named in docs/builtins.md. */

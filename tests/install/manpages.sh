@@ -22,6 +22,15 @@ for page in gfxlab gfxcc; do
     head -n 1 "$OUT/$page.txt" | grep -q "^$(echo "$page" | tr a-z A-Z)(1)" ||
         fail "$page.1 does not start with its title"
 done
+# every subcommand of the usage table, with every option of its --help
+for sub in $("$BUILD/gfxlab" --help | sed -nE 's/^(usage:| {6}) gfxlab ([a-z][a-z-]*)( .*|$)/\2/p'); do
+    grep -q "^   gfxlab $sub" "$OUT/gfxlab.txt" || fail "gfxlab.1 lacks the subcommand $sub"
+    "$BUILD/gfxlab" "$sub" --help | grep -oE '(^|[ ,])--?[a-zA-Z+][-a-zA-Z+]*' | tr -d ' ,' | sort -u |
+        while read -r opt; do
+            grep -qF -- "$opt" "$OUT/gfxlab.txt" || echo "$opt"
+        done > "$OUT/$sub.missing"
+    [ -s "$OUT/$sub.missing" ] && { fail "gfxlab.1 lacks options of $sub:"; cat "$OUT/$sub.missing"; }
+done
 # every builtin function of the tables is a tagged paragraph of gfxlab(1)
 "$BUILD/gfxlab" --list-builtins --markdown | sed -n 's/^- `\([a-z_0-9]*\)(.*/\1/p' | sort -u > "$OUT/builtins"
 [ "$(wc -l < "$OUT/builtins")" -gt 100 ] || fail "only $(wc -l < "$OUT/builtins") builtins listed"
