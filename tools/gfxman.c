@@ -530,11 +530,17 @@ static void bash_options(FILE *f, const char *var, const char *argvar, const Hel
     for (int i = 0; i < h->nitems; i++) {
         char term[512];
         snprintf(term, sizeof term, "%s", h->items[i].term);
-        char *save, *prev = NULL;
+        /* "-o, --out DIR": DIR is the argument of -o and --out alike */
+        char *opts[8], *save;
+        int nopts = 0;
         for (char *w = strtok_r(term, ", ", &save); w; w = strtok_r(NULL, ", ", &save)) {
-            if (prev && prev[0] == '-' && w[0] != '-')
-                fprintf(f, " [%s]='%s'", prev, w[0] == '"' ? "KEYS" : w);
-            prev = w;
+            if (w[0] == '-' && nopts < 8) {
+                opts[nopts++] = w;
+                continue;
+            }
+            for (int k = 0; k < nopts; k++)
+                fprintf(f, " [%s]='%s'", opts[k], w[0] == '"' ? "KEYS" : w);
+            break;
         }
     }
     fputs(")\n", f);

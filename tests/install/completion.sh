@@ -4,7 +4,7 @@
 # builtin names inside -e CODE.
 set -u
 BUILD=$(cd "$1" && pwd) SRC=$2 OUT=$3
-rm -rf "$OUT"; mkdir -p "$OUT/dir" && cd "$OUT" || exit 1
+rm -rf "$OUT"; mkdir -p "$OUT/dir" "$OUT/labs" && cd "$OUT" || exit 1
 touch lab.gfx notes.txt prog.c PROG.CPP
 fails=0
 # comp WORDS...: COMPREPLY for completing the last word, one per line, sorted
@@ -33,7 +33,10 @@ expect "$("$BUILD/gfxlab" --help | grep -oE -- '--max-s[a-z-]*' | sort -u)" 'gfx
 comp gfxlab --max-s | grep -qx -- --max-steps || { echo "FAIL: no --max-steps"; fails=$((fails + 1)); }
 expect "--version" 'gfxlab' '--ve'
 expect "dir" 'gfxlab' '-o' 'd'
-expect "lab.gfx" 'gfxlab' 'la'
+expect "labs" 'gfxlab' '-o' 'la'
+expect "labs" 'gfxlab' '--out' 'la'
+expect "lab.gfx
+labs" 'gfxlab' 'la'
 expect "notes.txt" 'gfxlab' '--report' 'n'
 expect "" 'gfxlab' '--max-steps' ''
 expect "circle
