@@ -1,6 +1,7 @@
 #!/bin/sh
 # version.sh BUILD SRC OUT: gfxlab --version says the project's version
 # (CMake's, the one place it is set) and the libraries it was built with,
+# SDL2 among them when the build found it,
 # each with the version its headers say; the run report carries the same
 # version.
 set -u
@@ -25,6 +26,16 @@ lib giflib "$(hdr /usr/include/gif_lib.h GIFLIB_MAJOR).$(hdr /usr/include/gif_li
 ft=/usr/include/freetype2/freetype/freetype.h
 lib FreeType "$(hdr $ft FREETYPE_MAJOR).$(hdr $ft FREETYPE_MINOR).$(hdr $ft FREETYPE_PATCH)"
 grep -Eq "^  libjpeg +(libjpeg-turbo [0-9.]+, )?API [0-9]+" v.txt || fail "libjpeg is not listed"
+# SDL2 when the build found it (its --window), and not otherwise
+if grep -q '^SDL2_DIR:PATH=/' "$BUILD/CMakeCache.txt"; then
+    sv=$(echo '#include <SDL_version.h>' | cc -E -M $(pkg-config --cflags sdl2 2>/dev/null) - 2>/dev/null |
+        tr ' ' '\n' | grep '/SDL_version.h$' | head -n 1)
+    sv=${sv:-/usr/include/SDL2/SDL_version.h}
+    lib SDL2 "$(hdr "$sv" SDL_MAJOR_VERSION).$(hdr "$sv" SDL_MINOR_VERSION).$(hdr "$sv" SDL_PATCHLEVEL)"
+    grep -Eq "^  SDL2 .* running [0-9]+\.[0-9]+\.[0-9]+$" v.txt || fail "SDL2's run-time version is missing"
+else
+    grep -q "^  SDL2 " v.txt && fail "SDL2 is listed, but the build has none"
+fi
 # run-time versions of the libraries that say theirs: the loaded ones
 grep -Eq "^  libpng .* running [0-9]+\.[0-9]+\.[0-9]+$" v.txt || fail "libpng's run-time version is missing"
 grep -Eq "^  FreeType .* running [0-9]+\.[0-9]+\.[0-9]+$" v.txt || fail "FreeType's run-time version is missing"
