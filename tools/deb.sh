@@ -8,7 +8,8 @@
 # and kept in BUILD/deb-root/base (about 200 MB, a few minutes to make);
 # each run installs into a fresh copy of it. Where no root can be made
 # (no network, not root), the package is unpacked with dpkg into a scratch
-# root instead and its programs run from there.
+# root instead and its programs run from there. Either way the package's
+# manual pages must render with man -l without a warning.
 #
 # GFX_DEB_MIRROR (default http://deb.debian.org/debian) and GFX_DEB_SUITE
 # (default: this machine's Debian codename) say what debootstrap installs;
@@ -102,9 +103,16 @@ else
     mkdir -p "$scratch"
     dpkg-deb -x "$deb" "$scratch"
     sh "$GFX_BUILD/deb-check.sh" "$scratch/usr"
-    for page in gfxlab gfxcc; do
-        MANWIDTH=80 man --warnings -l "$scratch/usr/share/man/man1/$page.1.gz" 2>&1 >/dev/null |
-            grep . && { echo "deb.sh: man warns about $page.1" >&2; exit 1; }
-    done
     echo "ok: the unpacked package runs (not installed with apt: no root could be made)"
 fi
+
+echo "== the package's manual pages (man -l --warnings)"
+pages=$GFX_BUILD/deb-root/man
+rm -rf "$pages" && mkdir -p "$pages"
+dpkg-deb --fsys-tarfile "$deb" | tar -x -C "$pages" ./usr/share/man
+for page in gfxlab gfxcc; do
+    MANWIDTH=80 man --warnings -l "$pages/usr/share/man/man1/$page.1.gz" 2>&1 >/dev/null |
+        grep . && { echo "deb.sh: man warns about $page.1" >&2; exit 1; }
+done
+rm -rf "$pages"
+echo "ok: gfxlab.1 and gfxcc.1 render without a warning"

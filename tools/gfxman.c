@@ -228,6 +228,17 @@ static int subcommands(const Help *h, char names[][64], int cap)
     return n;
 }
 
+/* The TEMPLATE to read and the OUT to write, or a message and false. */
+static bool open_both(const char *template, const char *out, FILE **in, FILE **f)
+{
+    *in = fopen(template, "r");
+    *f = fopen(out, "w");
+    if (*in && *f)
+        return true;
+    fprintf(stderr, "gfxman: cannot open %s or %s\n", template, out);
+    return false;
+}
+
 /* {====== roff ======} */
 
 /* Text as roff: backslashes and hyphens escaped, `code` in bold. */
@@ -476,12 +487,9 @@ static int make_man(const char *template, const char *out, const char *program, 
     Text md = {0};
     if (builtins)
         md = run(program, "--list-builtins --markdown", true);
-    FILE *in = fopen(template, "r");
-    FILE *f = fopen(out, "w");
-    if (!in || !f) {
-        fprintf(stderr, "gfxman: cannot open %s or %s\n", template, out);
+    FILE *in, *f;
+    if (!open_both(template, out, &in, &f))
         return 1;
-    }
     char line[4096];
     while (fgets(line, sizeof line, in)) {
         char part[64] = "";
@@ -595,12 +603,9 @@ static void bash_words(FILE *f, const char *gfxlab, const char *gfxcc)
 
 static int make_bash(const char *template, const char *out, const char *gfxlab, const char *gfxcc)
 {
-    FILE *in = fopen(template, "r");
-    FILE *f = fopen(out, "w");
-    if (!in || !f) {
-        fprintf(stderr, "gfxman: cannot open %s or %s\n", template, out);
+    FILE *in, *f;
+    if (!open_both(template, out, &in, &f))
         return 1;
-    }
     char line[4096];
     while (fgets(line, sizeof line, in)) {
         if (starts_with(line, "# gfxman: words"))
