@@ -6,7 +6,7 @@
 # warning, and complete, as do their options and option arguments.
 set -u
 BUILD=$(cd "$1" && pwd) SRC=$2 OUT=$3
-rm -rf "$OUT"; mkdir -p "$OUT/bin" "$OUT/work/dir" && OUT=$(cd "$OUT" && pwd)
+rm -rf "$OUT"; mkdir -p "$OUT/bin" "$OUT/cwd/dir" && OUT=$(cd "$OUT" && pwd)
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 cat > "$OUT/bin/gfxlab" <<SH
@@ -46,7 +46,7 @@ done
     { grep -q '^\.SH SUBCOMMANDS' "$BUILD/man/gfxlab.1" && fail "an empty SUBCOMMANDS section"; }
 
 # ---- the completion ----
-cd "$OUT/work" && touch a.png b.png
+cd "$OUT/cwd" && touch a.png b.png
 comp() {
     COMP_WORDS=("$@"); COMP_CWORD=$(($# - 1)); COMPREPLY=()
     _gfxlab
