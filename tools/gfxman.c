@@ -55,6 +55,14 @@ static void text_add(Text *t, const char *line)
     t->n++;
 }
 
+static void text_free(Text *t)
+{
+    for (int i = 0; i < t->n; i++)
+        free(t->lines[i]);
+    free(t->lines);
+    memset(t, 0, sizeof *t);
+}
+
 /* The lines PROGRAM ARGS prints, without their newlines. With required,
  * a program that fails stops gfxman; otherwise its text is empty. */
 static Text run(const char *program, const char *args, bool required)
@@ -77,7 +85,7 @@ static Text run(const char *program, const char *args, bool required)
         exit(1);
     }
     if (rc != 0)
-        t.n = 0;
+        text_free(&t);
     return t;
 }
 
@@ -237,6 +245,15 @@ static bool open_both(const char *template, const char *out, FILE **in, FILE **f
         return true;
     fprintf(stderr, "gfxman: cannot open %s or %s\n", template, out);
     return false;
+}
+
+static void help_free(Help *h)
+{
+    text_free(&h->usage);
+    text_free(&h->intro);
+    text_free(&h->exit);
+    text_free(&h->notes);
+    free(h);
 }
 
 /* {====== roff ======} */
@@ -475,7 +492,8 @@ static void man_subcommands(FILE *f, const char *program, const Help *h)
             fputs(".PP\nExit status: ", f);
             man_paragraphs(f, &sh->exit);
         }
-        free(sh);
+        help_free(sh);
+        text_free(&st);
     }
 }
 
@@ -491,6 +509,7 @@ static int make_man(const char *template, const char *out, const char *program, 
     if (!open_both(template, out, &in, &f))
         return 1;
     char line[4096];
+    int rc = 0;
     while (fgets(line, sizeof line, in)) {
         char part[64] = "";
         if (sscanf(line, ".\\\" gfxman: %63s", part) != 1) {
@@ -513,11 +532,17 @@ static int make_man(const char *template, const char *out, const char *program, 
             man_builtins(f, &md);
         else {
             fprintf(stderr, "gfxman: %s: unknown part '%s'\n", template, part);
-            return 1;
+            rc = 1;
+            break;
         }
     }
     fclose(in);
-    return fclose(f) == 0 ? 0 : 1;
+    if (fclose(f) != 0)
+        rc = 1;
+    help_free(hp);
+    text_free(&help);
+    text_free(&md);
+    return rc;
 }
 
 /* {====== bash completion ======} */
@@ -596,9 +621,17 @@ static void bash_words(FILE *f, const char *gfxlab, const char *gfxcc)
         Text st = run(gfxlab, args, false);
         snprintf(var, sizeof var, "_gfxlab_%.63s_opts", subs[i]);
         snprintf(argvar, sizeof argvar, "_gfxlab_%.63s_args", subs[i]);
-        bash_options(f, var, argvar, parse_help(&st));
+        Help *sh = parse_help(&st);
+        bash_options(f, var, argvar, sh);
+        help_free(sh);
+        text_free(&st);
     }
     bash_builtins(f, &md);
+    help_free(lh);
+    help_free(ch);
+    text_free(&lt);
+    text_free(&ct);
+    text_free(&md);
 }
 
 static int make_bash(const char *template, const char *out, const char *gfxlab, const char *gfxcc)
