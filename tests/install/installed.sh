@@ -32,7 +32,13 @@ for l in libgfxbgi.a libgfxbgi.so libgfxbgi.so.0 pkgconfig/gfxlab.pc cmake/gfxla
 done
 
 # ---- nothing refers back to the source or build tree ----
-if grep -rlF -e "$SRC" -e "$BUILD" "$OUT/dest" > "$OUT/refs.txt"; then
+# (except in a sanitized test build: UBSan's messages name the source files
+# as they were compiled, headers included, whatever the prefix maps say)
+sanitized=false
+grep -q '^GFX_SANITIZE:BOOL=ON' "$BUILD/CMakeCache.txt" && sanitized=true
+if $sanitized; then
+    echo "note: a sanitized build: its programs name their sources, not checked"
+elif grep -rlF -e "$SRC" -e "$BUILD" "$OUT/dest" > "$OUT/refs.txt"; then
     fail "installed files name the source or build tree:"; cat "$OUT/refs.txt"
 fi
 
@@ -91,6 +97,9 @@ cmp -s "$w/ex/lab01_shapes.png" "$OUT/ref/lab01_shapes.png" ||
     fail "the installed gfxlab draws lab01 differently"
 
 # ---- the C library through pkg-config and find_package ----
+# (a sanitized build's library needs its programs built with the same runtimes)
+san=""
+$sanitized && san="-fsanitize=address,undefined"
 libdir=$(dirname "$(find "$copy" -name libgfxbgi.so -path '*/lib*')")
 cat > "$OUT/prog.c" <<'C'
 #include <graphics.h>
@@ -104,7 +113,7 @@ int main(void)
     return ok ? 0 : 1;
 }
 C
-if PKG_CONFIG_PATH=$libdir/pkgconfig cc -o "$OUT/prog" "$OUT/prog.c" \
+if PKG_CONFIG_PATH=$libdir/pkgconfig cc $san -o "$OUT/prog" "$OUT/prog.c" \
         $(PKG_CONFIG_PATH=$libdir/pkgconfig pkg-config --cflags --libs gfxlab) 2> "$OUT/cc.log"; then
     (cd "$OUT" && LD_LIBRARY_PATH=$libdir GFX_BGI_OUT="$OUT/prog.png" ./prog) ||
         fail "a program built with pkg-config's flags did not run"
@@ -123,7 +132,8 @@ target_link_libraries(prog_shared PRIVATE gfxlab::gfxbgi)
 add_executable(prog_static prog.c)
 target_link_libraries(prog_static PRIVATE gfxlab::gfxbgi_static)
 C
-if cmake -S "$OUT/pkg" -B "$OUT/pkg/b" -DCMAKE_PREFIX_PATH="$copy" > "$OUT/pkg.log" 2>&1 &&
+if cmake -S "$OUT/pkg" -B "$OUT/pkg/b" -DCMAKE_PREFIX_PATH="$copy" \
+        -DCMAKE_C_FLAGS="$san" -DCMAKE_EXE_LINKER_FLAGS="$san" > "$OUT/pkg.log" 2>&1 &&
         cmake --build "$OUT/pkg/b" >> "$OUT/pkg.log" 2>&1; then
     (cd "$OUT/pkg/b" && LD_LIBRARY_PATH=$libdir ./prog_shared && ./prog_static) ||
         fail "the find_package programs did not run"
