@@ -132,6 +132,7 @@ else
     mkdir -p "$scratch"
     dpkg-deb -x "$deb" "$scratch"
     sh "$GFX_BUILD/deb-check.sh" "$scratch/usr"
+    rm -rf "$scratch"
     echo "ok: the unpacked package runs (not installed with apt: GFX_DEB_ROOT=dpkg, or no root could be made)"
 fi
 
