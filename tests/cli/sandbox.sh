@@ -12,7 +12,7 @@ ln -s ../outside/photo.png out/wlink.png
 ln -s ../outside/photo.png out/wlink.html
 cp outside/photo.png in/hard.png
 ln in/hard.png outside/hard-other-name.png
-before=$(ls -la outside | md5sum)
+before=$(ls -lA outside | md5sum)
 # try CODE EXPECTED: the sandboxed run fails and stderr holds EXPECTED
 try() {
     printf 'canvas(8, 8)\nframes(2) { putpixel(frame, 0, WHITE) }\n%s\n' "$1" > in/t.gfx
@@ -65,7 +65,7 @@ try 'save("wlink.png")' "'wlink.png' is a symbolic link (the sandbox follows no 
 try 'contact_sheet("wlink.png")' "'wlink.png' is a symbolic link"
 try 'webpage("wlink.html", images: [snapshot()])' "'wlink.html' is a symbolic link"
 try 'save_frames("dlink")' "save_frames: cannot create folder 'dlink': 'dlink' is a symbolic link"
-check '[ "$(ls -la outside | md5sum)" = "$before" ]' "nothing outside changed"
+check '[ "$(ls -lA outside | md5sum)" = "$before" ]' "nothing outside changed"
 # the exact text of one of them, with its location
 printf 'save("../escape.png")\n' > in/up.gfx
 expect_rc 74 "$GFX" -q --sandbox -o out in/up.gfx
