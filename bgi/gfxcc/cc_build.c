@@ -410,9 +410,13 @@ static int retry_old_for_scope(const CcOptions *o, const char *dir, char **argv,
 /* After a failed step: the message when the compiler gave none. */
 static int failed(char *const argv[], int r, CcError *e)
 {
+    if (r == 127) { /* no compiler here: the machine's problem, not the program's */
+        fmt(e->message, sizeof e->message, "cannot run the compiler %s (install it: "
+            "apt-get install %s)", argv[0], strcmp(argv[0], "g++") == 0 ? "g++" : "gcc");
+        return CC_IO;
+    }
     if (!e->message[0])
-        fmt(e->message, sizeof e->message, r == 127 ? "cannot run the compiler %s"
-                                                        : "%s failed", argv[0]);
+        fmt(e->message, sizeof e->message, "%s failed", argv[0]);
     return CC_COMPILE;
 }
 
