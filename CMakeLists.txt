@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.17)
 project(gfxlab VERSION 0.1.0 LANGUAGES C)
+include(GNUInstallDirs)
 
 set(CMAKE_C_STANDARD 17)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -15,6 +16,9 @@ option(GFX_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # Same output bytes at every optimization level and with every compiler.
 add_compile_options(-ffp-contract=off -fno-fast-math)
 add_compile_definitions(_POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
+# A program in this build tree finds the source tree (the sample images, the
+# Turbo C headers) through this file beside it (runtime/core/where.h).
+file(WRITE ${CMAKE_BINARY_DIR}/gfxlab-source-tree "${CMAKE_SOURCE_DIR}\n")
 if(GFX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
@@ -51,11 +55,15 @@ file(GLOB_RECURSE GFX_RUNTIME_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/
 add_library(gfx_runtime STATIC ${GFX_RUNTIME_SRC})
 target_include_directories(gfx_runtime PUBLIC ${CMAKE_SOURCE_DIR}/runtime)
 target_compile_options(gfx_runtime PRIVATE ${GFX_WARN})
-# Start-up: with the image, font and line-editing libraries linked
-# statically the dynamic loader maps only libc and libm; as shared libraries
-# (14 with their dependencies) they took about half of an empty run's time
-# (bench/lang). The archives come with the same Debian -dev packages.
-option(GFX_STATIC_DEPS "Link libpng, zlib, giflib, libjpeg, FreeType, libdeflate, libedit statically" ON)
+# Start-up: gfxlab itself links the image, font and line-editing libraries
+# statically, so the dynamic loader maps only libc and libm; as shared
+# libraries (14 with their dependencies) they took about half of an empty
+# run's time (bench/lang). The archives come with the same Debian -dev
+# packages. The runtime's own interface keeps the shared libraries (for
+# libgfxbgi.so, gfxcc and the installed package); for gfxlab the archives
+# come first on the link line and it links with --as-needed, so the shared
+# copies are left out.
+option(GFX_STATIC_DEPS "Link gfxlab with libpng, zlib, giflib, libjpeg, FreeType, libdeflate, libedit statically" ON)
 set(GFX_STATIC_RUNTIME_LIBS "")
 set(GFX_STATIC_EDIT_LIBS "")
 if(GFX_STATIC_DEPS)
@@ -72,17 +80,27 @@ if(GFX_STATIC_DEPS)
   endif()
 endif()
 target_include_directories(gfx_runtime PRIVATE ${DEFLATE_INCLUDE_DIR})
-if(GFX_STATIC_RUNTIME_LIBS)
-  target_include_directories(gfx_runtime PUBLIC ${PNG_INCLUDE_DIRS} ${ZLIB_INCLUDE_DIRS}
-                             ${GIF_INCLUDE_DIRS} ${JPEG_INCLUDE_DIRS} ${FREETYPE_INCLUDE_DIRS})
-  target_link_libraries(gfx_runtime PUBLIC ${GFX_STATIC_RUNTIME_LIBS} m)
-else()
-  target_link_libraries(gfx_runtime PUBLIC PNG::PNG ZLIB::ZLIB GIF::GIF JPEG::JPEG
-                        Freetype::Freetype m)
-  target_link_libraries(gfx_runtime PUBLIC ${DEFLATE_LIBRARY})
+# a target that sets GFX_LINK_STATIC (gfxlab) gets the archives first
+add_library(gfx_static_deps INTERFACE)
+target_link_libraries(gfx_static_deps INTERFACE ${GFX_STATIC_RUNTIME_LIBS})
+target_link_libraries(gfx_runtime PUBLIC
+  "$<$<BOOL:$<TARGET_PROPERTY:GFX_LINK_STATIC>>:gfx_static_deps>"
+  PNG::PNG ZLIB::ZLIB GIF::GIF JPEG::JPEG Freetype::Freetype ${DEFLATE_LIBRARY} m)
+# Where the text builtins find DejaVu (Debian: fonts-dejavu-core); elsewhere
+# fontconfig says where DejaVuSans.ttf is.
+set(GFX_FONT_DIR_DEFAULT /usr/share/fonts/truetype/dejavu)
+if(NOT EXISTS ${GFX_FONT_DIR_DEFAULT}/DejaVuSans.ttf)
+  find_program(GFX_FC_MATCH fc-match)
+  if(GFX_FC_MATCH)
+    execute_process(COMMAND ${GFX_FC_MATCH} -f "%{file}" "DejaVu Sans:style=Book"
+                    OUTPUT_VARIABLE fc_file ERROR_QUIET)
+    if(fc_file MATCHES "/DejaVuSans\\.ttf$")
+      get_filename_component(GFX_FONT_DIR_DEFAULT ${fc_file} DIRECTORY)
+    endif()
+  endif()
 endif()
-target_compile_definitions(gfx_runtime PRIVATE
-  GFX_DEFAULT_FONT_DIR="/usr/share/fonts/truetype/dejavu")
+set(GFX_FONT_DIR ${GFX_FONT_DIR_DEFAULT} CACHE PATH "Folder of the DejaVu TrueType fonts")
+target_compile_definitions(gfx_runtime PRIVATE GFX_DEFAULT_FONT_DIR="${GFX_FONT_DIR}")
 include(${CMAKE_SOURCE_DIR}/runtime/bgi/stroke_fonts.cmake)
 
 # ---- grammar/: scanner, parser, AST ----
@@ -122,13 +140,15 @@ if(GFX_HAVE_NO_SLP)
   target_compile_options(gfx_interp PRIVATE -fno-tree-slp-vectorize)
 endif()
 target_compile_definitions(gfx_interp PRIVATE GFX_VERSION="${PROJECT_VERSION}")
-# The sample images every script may load by name (load("coffee.png")): the
-# installed data folder, else (in a build tree) the source tree's copy;
-# $GFX_SAMPLES overrides both.
-include(GNUInstallDirs)
+# The sample images every script may load by name (load("coffee.png")):
+# in a build tree the source tree's copy (found through gfxlab-source-tree),
+# else the data folder relative to the installed gfxlab, else where it was
+# to be installed; $GFX_SAMPLES overrides them (interp_samples_dir).
+file(RELATIVE_PATH GFX_SAMPLES_REL ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/gfxlab/samples)
 target_compile_definitions(gfx_interp PRIVATE
-  GFX_SAMPLES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/gfxlab/samples"
-  GFX_SOURCE_SAMPLES="${CMAKE_SOURCE_DIR}/examples/data")
+  GFX_SAMPLES_REL="${GFX_SAMPLES_REL}"
+  GFX_SAMPLES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/gfxlab/samples")
 target_link_libraries(gfx_interp PUBLIC gfx_grammar gfx_runtime Threads::Threads)
 if(EDIT_LIBRARY AND EDIT_INCLUDE_DIR)
   target_compile_definitions(gfx_interp PRIVATE GFX_HAVE_EDITLINE=1)
@@ -153,6 +173,10 @@ endif()
 add_executable(gfxlab ${CMAKE_SOURCE_DIR}/interp/main.c)
 target_compile_options(gfxlab PRIVATE ${GFX_WARN})
 target_link_libraries(gfxlab PRIVATE gfx_interp)
+if(GFX_STATIC_RUNTIME_LIBS)
+  set_property(TARGET gfxlab PROPERTY GFX_LINK_STATIC ON)
+  target_link_options(gfxlab PRIVATE -Wl,--as-needed)
+endif()
 
 if(GFX_FUZZ)
   add_executable(fuzz_script ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_script.c)
@@ -180,3 +204,6 @@ endif()
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bgi)
+
+# ---- install rules, man pages, completion and the Debian package ----
+include(${CMAKE_SOURCE_DIR}/cmake/install.cmake)

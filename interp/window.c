@@ -14,6 +14,12 @@ bool win_supported(void)
     return false;
 }
 
+bool win_sdl_version(int *major, int *minor, int *patch, int *rmajor, int *rminor, int *rpatch)
+{
+    *major = *minor = *patch = *rmajor = *rminor = *rpatch = 0;
+    return false;
+}
+
 GfxWindow *win_open(const char *name, const char *save_dir, char *err, size_t cap)
 {
     (void)name;
@@ -66,7 +72,7 @@ void win_free(GfxWindow *w)
 #define SDL_FUNCTIONS(X)                                                                        \
     X(SDL_CreateRenderer) X(SDL_CreateTexture) X(SDL_CreateWindow) X(SDL_DestroyRenderer)     \
     X(SDL_DestroyTexture) X(SDL_DestroyWindow) X(SDL_GetCurrentVideoDriver)                   \
-    X(SDL_GetDisplayUsableBounds) X(SDL_GetError) X(SDL_GetTicks64)                           \
+    X(SDL_GetDisplayUsableBounds) X(SDL_GetError) X(SDL_GetTicks64) X(SDL_GetVersion)         \
     X(SDL_GetWindowDisplayIndex) X(SDL_Init) X(SDL_PollEvent) X(SDL_PushEvent) X(SDL_Quit)    \
     X(SDL_RegisterEvents) X(SDL_RenderClear) X(SDL_RenderCopy) X(SDL_RenderPresent)           \
     X(SDL_RenderSetIntegerScale) X(SDL_RenderSetLogicalSize) X(SDL_SetHint)                   \
@@ -112,6 +118,7 @@ static void sdl_load(void)
 #define SDL_GetDisplayUsableBounds SDL_REDIRECT(SDL_GetDisplayUsableBounds)
 #define SDL_GetError SDL_REDIRECT(SDL_GetError)
 #define SDL_GetTicks64 SDL_REDIRECT(SDL_GetTicks64)
+#define SDL_GetVersion SDL_REDIRECT(SDL_GetVersion)
 #define SDL_GetWindowDisplayIndex SDL_REDIRECT(SDL_GetWindowDisplayIndex)
 #define SDL_Init SDL_REDIRECT(SDL_Init)
 #define SDL_PollEvent SDL_REDIRECT(SDL_PollEvent)
@@ -170,6 +177,24 @@ struct GfxWindow {
 
 bool win_supported(void)
 {
+    return true;
+}
+
+bool win_sdl_version(int *major, int *minor, int *patch, int *rmajor, int *rminor, int *rpatch)
+{
+    SDL_version built;
+    SDL_VERSION(&built);
+    *major = built.major;
+    *minor = built.minor;
+    *patch = built.patch;
+    pthread_once(&sdl_once, sdl_load);
+    if (sdl_err[0])
+        return false;
+    SDL_version running;
+    SDL_GetVersion(&running);
+    *rmajor = running.major;
+    *rminor = running.minor;
+    *rpatch = running.patch;
     return true;
 }
 

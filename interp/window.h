@@ -28,6 +28,11 @@ typedef struct GfxWindow GfxWindow;
 /* True if this build has SDL2. */
 bool win_supported(void);
 
+/* The SDL2 version this build was compiled against, and (loading the
+ * library if it is not loaded yet) the one that runs; false when SDL2 is not
+ * in the build or cannot be loaded (the running version is then 0.0.0). */
+bool win_sdl_version(int *major, int *minor, int *patch, int *rmajor, int *rminor, int *rpatch);
+
 /* Open a window named after name, saving into save_dir ("" = the current
  * folder). NULL with a reason in err when it cannot be opened. It appears
  * with the first picture. */

@@ -4,11 +4,12 @@
 # Besides the build's packages the tests use headless Chromium (the web
 # page test), tidy (HTML5 validation), ImageMagick (an independent GIF and
 # sixel reader, screenshots), jq (reads the JSON reports), tmux (the REPL
-# and --watch on a real terminal) and Xvfb with xdotool and xwininfo (the
-# --window test), installed here when missing.
+# and --watch on a real terminal), Xvfb with xdotool and xwininfo (the
+# --window test) and man-db (the manual pages must render without a
+# warning), installed here when missing.
 set -eu
 . "$(dirname "$0")/setup.sh"
 need_pkgs chromium /usr/bin/chromium  tidy tidy  imagemagick identify  jq jq \
-    tmux tmux  xvfb Xvfb  xdotool xdotool  x11-utils xwininfo
+    tmux tmux  xvfb Xvfb  xdotool xdotool  x11-utils xwininfo  man-db man
 cd "$GFX_BUILD"
 ctest --output-on-failure -j "$JOBS" "$@"
