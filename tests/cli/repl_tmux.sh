@@ -20,7 +20,10 @@ expect_cells() {
     [ "$(cat cells.txt)" = "$2" ] || { echo "the screen:"; tmux_screen | grep -v '^$'; }
     expect_file cells.txt "$2"
 }
-start_repl() { tmux_start 100 40 "env -u GFXLAB_PREVIEW HOME=$OUT/home '$GFX' -q -o $OUT/pics"; }
+# a step limit far past the endless loop of the Ctrl-C test below: the
+# default 100,000,000 steps of `while true { kept = kept }` take less than
+# the half second before its Ctrl-C
+start_repl() { tmux_start 100 40 "env -u GFXLAB_PREVIEW HOME=$OUT/home '$GFX' -q -o $OUT/pics --max-steps 100000000000"; }
 start_repl
 tmux_wait '>' # (keys typed before the prompt may go to the terminal query)
 
