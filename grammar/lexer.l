@@ -4,6 +4,10 @@
  * after an operator, before else) is decided by the filter in parse.c,
  * which is the yylex bison calls. Lexical errors are reported once through
  * parse_error() and returned as YYerror, so the parser prints nothing more.
+ *
+ * No rule uses trailing context, REJECT or yymore: flex then keeps no state
+ * buffer, whose size (16 KiB) would bound the length of a token. Tokens of
+ * any length (a long comment, string, number or run of spaces) are fine.
  */
 %option reentrant bison-bridge bison-locations
 %option noyywrap nounput noinput nodefault warn
@@ -75,11 +79,11 @@ HEX     [0-9a-fA-F]
 "and"                   { return TOK_ANDAND; }
 "or"                    { return TOK_OROR; }
 "not"                   { return TOK_NOT; }
-("int"|"float"|"double"|"long"|"short"|"unsigned"|"char")/[ \t]*"(" {
-                          /* int(x) is a call, int x = 1 a C declaration */
+"int"|"float"|"double"|"long"|"short"|"unsigned"|"char"|"var" {
+                          /* int x = 1 declares; int(x) is a call: the token
+                           * filter turns a type name before '(' into a name */
                           yylval->TOK_IDENT = parse_strdup(yyextra, yytext, yyleng);
-                          return TOK_IDENT; }
-"int"|"float"|"double"|"long"|"short"|"unsigned"|"char"|"var" { return TOK_CTYPE; }
+                          return TOK_CTYPE; }
 
 {DIGIT}+("."{DIGIT}+)?{EXP}?  |
 "."{DIGIT}+{EXP}?       { yylval->TOK_NUMBER = strtod(yytext, NULL); return TOK_NUMBER; }

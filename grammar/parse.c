@@ -297,10 +297,24 @@ static int filter_newline(ParseCtx *ctx, YYSTYPE *lval, YYLTYPE *lloc, yyscan_t 
     return TOK_NEWLINE;
 }
 
+/* A C type name followed by '(' is a call (int(2.7)); otherwise it
+ * declares (int x = 1). The scanner leaves the choice to this look-ahead,
+ * so no scanner rule needs trailing context. */
+static int type_or_call(ParseCtx *ctx, const YYSTYPE *lval, yyscan_t scanner)
+{
+    YYSTYPE v;
+    YYLTYPE l;
+    int next = raw_next(ctx, &v, &l, scanner);
+    unread(ctx, next, &v, &l);
+    return next == '(' && strcmp(lval->TOK_IDENT, "var") != 0 ? TOK_IDENT : TOK_CTYPE;
+}
+
 int yylex(YYSTYPE *lval, YYLTYPE *lloc, yyscan_t scanner, ParseCtx *ctx)
 {
     for (;;) {
         int t = raw_next(ctx, lval, lloc, scanner);
+        if (t == TOK_CTYPE)
+            t = type_or_call(ctx, lval, scanner);
         bool in_parens = ctx->depth > 0 && ctx->nest[ctx->depth - 1] != '{';
         if (t == TOK_NEWLINE) {
             if (in_parens || continues_line(ctx->last))

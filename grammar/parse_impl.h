@@ -31,6 +31,7 @@ struct ParseCtx {
     YYSTYPE peek_val;       /* ... its value ... */
     YYLTYPE peek_loc;       /* ... and its location */
     bool eof_sent;          /* the implicit final newline was produced */
+    bool out_of_memory;     /* an action could not allocate a node */
 };
 
 /* The raw flex scanner (lexer.l). */

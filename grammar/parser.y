@@ -32,12 +32,19 @@ int yylex(YYSTYPE *lval, YYLTYPE *lloc, yyscan_t scanner, ParseCtx *ctx);
 #define MK(dst, kind, loc)                                  \
     do {                                                    \
         if (!((dst) = ast_new(ctx->ar, (kind), (loc))))     \
-            YYNOMEM;                                        \
+            NOMEM();                                        \
     } while (0)
 #define PUSH(n, child)                                      \
     do {                                                    \
         if (!ast_push(ctx->ar, (n), (child)))               \
-            YYNOMEM;                                        \
+            NOMEM();                                        \
+    } while (0)
+/* Out of memory in an action (bison's own stack running out is the other
+ * way to "memory exhausted": see yyerror). */
+#define NOMEM()                                             \
+    do {                                                    \
+        ctx->out_of_memory = true;                          \
+        YYNOMEM;                                            \
     } while (0)
 static void yyerror(YYLTYPE *loc, yyscan_t scanner, ParseCtx *ctx, const char *msg);
 }
@@ -65,7 +72,7 @@ static void yyerror(YYLTYPE *loc, yyscan_t scanner, ParseCtx *ctx, const char *m
 %token ADD_ASSIGN "'+='" SUB_ASSIGN "'-='" MUL_ASSIGN "'*='" DIV_ASSIGN "'/='"
 %token MOD_ASSIGN "'%='"
 
-%type <Ast *> stmts block simple compound if_stmt else_opt for_stmt for_init for_update
+%type <Ast *> stmts block simple compound if_stmt if_chain for_stmt for_init for_update
 %type <Ast *> opt_expr decls decl params param_list param with_items expr postfix primary
 %type <Ast *> args arg_list arg elems
 %type <int> assign_op
@@ -158,14 +165,19 @@ compound
     | block                         { $$ = $1; }
     ;
 
+/* An else-if chain is built left to right, so a long chain needs no more
+ * parser stack than a short one; while it grows, the head's d points at
+ * the last 'if' of the chain (and is cleared when the chain is done). */
 if_stmt
-    : IF expr block else_opt        { MK($$, AST_IF, @$); $$->a = $2; $$->b = $3; $$->c = $4; }
+    : if_chain                      { $$ = $1; $$->d = NULL; }
+    | if_chain ELSE block           { $$ = $1; $$->d->c = $3; $$->d = NULL; $$->loc = @$; }
     ;
 
-else_opt
-    : %empty                        { $$ = NULL; }
-    | ELSE block                    { $$ = $2; }
-    | ELSE if_stmt                  { $$ = $2; }
+if_chain
+    : IF expr block                 { MK($$, AST_IF, @$); $$->a = $2; $$->b = $3; $$->d = $$; }
+    | if_chain ELSE IF expr block   { Ast *n;
+                                      MK(n, AST_IF, ast_span(@3, @5)); n->a = $4; n->b = $5;
+                                      $$ = $1; $$->d->c = n; $$->d = n; $$->loc = @$; }
     ;
 
 for_stmt
@@ -265,7 +277,7 @@ primary
     | NIL                           { MK($$, AST_NIL, @$); }
     | '(' expr ')'                  { $$ = $2; }
     | '(' expr ',' elems ')'        { $$ = $4; $$->kind = AST_TUPLE; $$->loc = @$;
-                                      if (!ast_push(ctx->ar, $$, NULL)) YYNOMEM;
+                                      if (!ast_push(ctx->ar, $$, NULL)) NOMEM();
                                       memmove($$->items + 1, $$->items,
                                               sizeof *$$->items * (size_t)($$->nitems - 1));
                                       $$->items[0] = $2; }
@@ -297,10 +309,18 @@ arg
 
 %%
 
+/* Bison calls this only when memory runs out: either an action could not
+ * allocate a node, or its stack reached YYMAXDEPTH. The stack grows only
+ * with constructs still open on the left (prefix operators, right-nested
+ * '**'), and every open construct is a node of the tree, so a full stack
+ * means an expression far deeper than the 200 levels the language allows
+ * (docs/language.md, "Limits"): say so rather than bison's wording. */
 static void yyerror(YYLTYPE *loc, yyscan_t scanner, ParseCtx *ctx, const char *msg)
 {
     (void)scanner;
-    parse_error_at(ctx, loc, msg, 0);
+    (void)msg;
+    parse_error_at(ctx, loc, ctx->out_of_memory ? "out of memory" : "expression nested too deeply",
+                   0);
 }
 
 /* One message per syntax error: "unexpected X, expected A, B or C". */
