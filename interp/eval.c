@@ -151,8 +151,8 @@ static Value num_binop(Interp *I, const Ast *n, int op, double a, double b)
 static Value concat(Interp *I, Value a, Value b)
 {
     StrBuf *sb = interp_scratch(I);
-    val_format(sb, a, false);
-    val_format(sb, b, false);
+    val_format(I, sb, a, false);
+    val_format(I, sb, b, false);
     return val_str(I, sb->s ? sb->s : "", sb->len);
 }
 
@@ -261,9 +261,9 @@ Value ev_binop(Interp *I, const Ast *at, int op, Value a, Value b)
 static Value binop_slow(Interp *I, const Ast *n, int op, Value a, Value b)
 {
     if (op == OP_EQ)
-        return val_bool(val_equal(a, b));
+        return val_bool(val_equal(I, a, b));
     if (op == OP_NE)
-        return val_bool(!val_equal(a, b));
+        return val_bool(!val_equal(I, a, b));
     if (op == '+' && (val_is(a, OBJ_STR) || val_is(b, OBJ_STR)))
         return concat(I, a, b);
     if (op == '+' && val_is(a, OBJ_LIST) && val_is(b, OBJ_LIST))
@@ -377,7 +377,7 @@ static Value h_eq(Interp *I, const Ast *n)
     interp_push(I, a);
     Value b = EVAL(n->b);
     interp_popn(I, 1);
-    bool eq = a.type == VAL_NUM && b.type == VAL_NUM ? a.as.num == b.as.num : val_equal(a, b);
+    bool eq = a.type == VAL_NUM && b.type == VAL_NUM ? a.as.num == b.as.num : val_equal(I, a, b);
     return val_bool(n->op == OP_EQ ? eq : !eq);
 }
 
@@ -594,9 +594,8 @@ static void bind_params(Interp *I, ObjFn *fn, const Ast *call, size_t argbase, i
         const Ast *arg = call ? call->items[i] : NULL;
         int p = i;
         if (arg && arg->kind == AST_NAMED) {
-            for (p = 0; p < np && strcmp(decl->items[p]->str, arg->str) != 0; p++)
-                ;
-            if (p == np)
+            p = rv_param_index(decl, arg->str);
+            if (p < 0)
                 rt_error(I, arg, "unknown argument '%s' to '%s'", arg->str, fn->name);
             if (I->stack[base + (size_t)p].type != VAL_UNDEF)
                 rt_error(I, arg, "argument '%s' to '%s' given twice", arg->str, fn->name);
@@ -1203,11 +1202,10 @@ static void echo(Interp *I, Value v)
 {
     if (v.type == VAL_NIL)
         return;
-    StrBuf sb;
-    sb_init(&sb);
-    val_format(&sb, v, true);
-    fprintf(I->out, "%s\n", sb.s ? sb.s : "");
-    sb_free(&sb);
+    StrBuf *sb = interp_scratch(I);
+    val_format(I, sb, v, true);
+    sb_puts(sb, "\n");
+    fwrite(sb->s, 1, sb->len, I->out);
 }
 
 void ev_run_chunk(Interp *I, const Ast *root, bool repl)

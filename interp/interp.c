@@ -67,6 +67,7 @@ Obj *gfx_new_obj(Interp *I, ObjType t, size_t n)
     Obj *o = gfx_alloc(I, n);
     o->type = (uint8_t)t;
     o->marked = 0;
+    o->walk = 0;
     o->size = n;
     o->next = I->objects;
     I->objects = o;
@@ -90,9 +91,44 @@ static int rs_tick_hook(void *ud, uint64_t work)
     return I->deadline > 0 && interp_now() > I->deadline;
 }
 
-/* {====== GC ======} */
+/* {====== GC ======}
+ * Marking is iterative: a marked object whose children are still to be
+ * marked waits on the gray stack, so a list nested millions deep marks
+ * without growing the C stack. The gray stack grows through the funnel but
+ * never raises: when it cannot grow, the object stays marked but unscanned,
+ * and the heap is scanned again for such objects until none is left. A
+ * collection therefore never fails. */
 
-static void mark_value(Interp *I, Value v);
+static bool has_children(const Obj *o)
+{
+    return o->type == OBJ_LIST || o->type == OBJ_TUPLE || o->type == OBJ_NATIVE;
+}
+
+static void mark_obj(Interp *I, Obj *o)
+{
+    if (o->marked)
+        return;
+    o->marked = 1;
+    if (!has_children(o))
+        return;
+    if (I->ngray == I->cap_gray) {
+        size_t ncap = I->cap_gray ? I->cap_gray * 2 : 1024;
+        Obj **g = interp_alloc(I, I->gray, sizeof(Obj *) * I->cap_gray, sizeof(Obj *) * ncap);
+        if (!g) {
+            I->gray_overflow = true;
+            return;
+        }
+        I->gray = g;
+        I->cap_gray = ncap;
+    }
+    I->gray[I->ngray++] = o;
+}
+
+static void mark_value(Interp *I, Value v)
+{
+    if (v.type == VAL_OBJ)
+        mark_obj(I, v.as.obj);
+}
 
 static void mark_values(Interp *I, const Value *v, size_t n)
 {
@@ -100,20 +136,37 @@ static void mark_values(Interp *I, const Value *v, size_t n)
         mark_value(I, v[i]);
 }
 
-static void mark_value(Interp *I, Value v)
+/* Mark the children of a marked object. */
+static void scan_obj(Interp *I, Obj *o)
 {
-    if (v.type != VAL_OBJ || v.as.obj->marked)
-        return;
-    Obj *o = v.as.obj;
-    o->marked = 1;
     switch (o->type) {
-    case OBJ_LIST: mark_values(I, AS_LIST(v)->items, (size_t)AS_LIST(v)->len); break;
-    case OBJ_TUPLE: mark_values(I, AS_TUPLE(v)->items, (size_t)AS_TUPLE(v)->len); break;
+    case OBJ_LIST: mark_values(I, ((ObjList *)o)->items, (size_t)((ObjList *)o)->len); break;
+    case OBJ_TUPLE: mark_values(I, ((ObjTuple *)o)->items, (size_t)((ObjTuple *)o)->len); break;
     case OBJ_NATIVE:
-        if (AS_NATIVE(v)->kind->mark)
-            AS_NATIVE(v)->kind->mark(I, AS_NATIVE(v)->data);
+        if (((ObjNative *)o)->kind->mark)
+            ((ObjNative *)o)->kind->mark(I, ((ObjNative *)o)->data);
         break;
     default: break;
+    }
+}
+
+static void drain_gray(Interp *I)
+{
+    while (I->ngray)
+        scan_obj(I, I->gray[--I->ngray]);
+}
+
+/* Mark everything reachable from the roots already marked. */
+static void propagate_marks(Interp *I)
+{
+    drain_gray(I);
+    while (I->gray_overflow) {
+        I->gray_overflow = false;
+        for (Obj *o = I->objects; o; o = o->next)
+            if (o->marked && has_children(o)) {
+                scan_obj(I, o);
+                drain_gray(I);
+            }
     }
 }
 
@@ -140,6 +193,7 @@ void interp_gc(Interp *I)
         mark_value(I, I->globals[i].value);
     mark_value(I, I->ret);
     bi_domains_mark(I);
+    propagate_marks(I);
     size_t live = 0;
     Obj **link = &I->objects;
     while (*link) {
@@ -195,6 +249,7 @@ int interp_pcall(Interp *I, void (*fn)(Interp *, void *), void *ud)
         return 0;
     }
     I->jmp = j.prev;
+    val_walk_abort(I);
     if (I->held) {
         I->held_free(I, I->held);
         I->held = NULL;
@@ -243,16 +298,33 @@ static void capture_trace(Interp *I)
     e->trace_total = I->nframes - covered;
 }
 
-void interp_raise_loc(Interp *I, int code, const Source *src, SrcLoc loc, const char *msg)
+_Noreturn static void raise_at(Interp *I, int code, const Source *src, SrcLoc loc,
+                               const char *msg, const char *limit, double value)
 {
     I->err.code = code;
     I->err.src = src;
     I->err.loc = loc;
     snprintf(I->err.msg, sizeof I->err.msg, "%s", msg);
+    I->err.limit = limit;
+    I->err.limit_value = value;
     capture_trace(I);
     if (!I->jmp)
         abort(); /* a raise outside interp_pcall is a bug in the interpreter */
     longjmp(I->jmp->buf, 1);
+}
+
+void interp_raise_loc(Interp *I, int code, const Source *src, SrcLoc loc, const char *msg)
+{
+    raise_at(I, code, src, loc, msg, NULL, 0);
+}
+
+_Noreturn static void raise_node(Interp *I, int code, const Ast *at, const char *msg,
+                                 const char *limit, double value)
+{
+    if (!at)
+        at = I->cur_call ? I->cur_call : I->cur_stmt;
+    SrcLoc loc = at ? at->loc : (SrcLoc){0, 0, 0, 0};
+    raise_at(I, code, at ? I->cur_src : NULL, loc, msg, limit, value);
 }
 
 void interp_raise(Interp *I, int code, const Ast *at, const char *fmt, ...)
@@ -262,10 +334,17 @@ void interp_raise(Interp *I, int code, const Ast *at, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
-    if (!at)
-        at = I->cur_call ? I->cur_call : I->cur_stmt;
-    SrcLoc loc = at ? at->loc : (SrcLoc){0, 0, 0, 0};
-    interp_raise_loc(I, code, at ? I->cur_src : NULL, loc, msg);
+    raise_node(I, code, at, msg, NULL, 0);
+}
+
+void interp_limit(Interp *I, const char *name, double value, const Ast *at, const char *fmt, ...)
+{
+    char msg[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    raise_node(I, 70, at, msg, name, value);
 }
 
 void interp_rs_fail(Interp *I, int rc)
@@ -294,10 +373,12 @@ void interp_steps(Interp *I, uint64_t n)
 {
     I->steps += n;
     if (I->steps >= I->lim.max_steps)
-        interp_raise(I, 70, NULL, "step limit of %llu reached (raise it with --max-steps)",
+        interp_limit(I, "steps", (double)I->lim.max_steps, NULL,
+                     "step limit of %llu reached (raise it with --max-steps)",
                      (unsigned long long)I->lim.max_steps);
     if (I->deadline > 0 && interp_now() > I->deadline)
-        interp_raise(I, 70, NULL, "time limit of %g seconds reached (raise it with --max-time)",
+        interp_limit(I, "wall_time", I->lim.max_seconds, NULL,
+                     "time limit of %g seconds reached (raise it with --max-time)",
                      I->lim.max_seconds);
     uint64_t next = I->steps + 65536;
     I->next_check = next < I->lim.max_steps ? next : I->lim.max_steps;
@@ -320,6 +401,10 @@ static void set_limits(Interp *I, const Limits *lim)
         l.max_side = RS_MAX_SIDE;
     if (!l.max_pixel_bytes || l.max_pixel_bytes > RS_MAX_BYTES)
         l.max_pixel_bytes = RS_MAX_BYTES;
+    if (!l.max_string || l.max_string > GFX_MAX_STRING)
+        l.max_string = GFX_MAX_STRING;
+    if (l.max_list <= 0 || l.max_list > GFX_MAX_LIST)
+        l.max_list = GFX_MAX_LIST;
     I->lim = l;
     I->next_check = 65536 < l.max_steps ? 65536 : l.max_steps;
 }
@@ -405,6 +490,7 @@ void interp_free(Interp *I)
     }
     gfx_free(I, I->stack, sizeof(Value) * I->cap);
     gfx_free(I, I->globals, sizeof(Global) * (size_t)I->cap_globals);
+    gfx_free(I, I->global_index, sizeof(int) * (size_t)I->global_index_cap);
     gfx_free(I, I->frames, sizeof(TraceFrame) * (size_t)I->cap_frames);
     gfx_free(I, I->gstack, sizeof(GState) * (size_t)I->cap_gstack);
     sb_free(&I->scratch);
@@ -413,9 +499,22 @@ void interp_free(Interp *I)
     free(I->outputs);
     gfx_free(I, I->scratch_d, sizeof(double) * I->cap_scratch_d);
     gfx_free(I, I->scratch_i, sizeof(int) * I->cap_scratch_i);
+    gfx_free(I, I->gray, sizeof(Obj *) * I->cap_gray);
+    val_walk_free(I);
     free(I->out_dir);
     free(I->script_dir);
     free(I);
+}
+
+void interp_new_budget(Interp *I)
+{
+    I->steps = 0;
+    I->next_check = 65536 < I->lim.max_steps ? 65536 : I->lim.max_steps;
+    if (I->lim.max_seconds > 0)
+        I->deadline = interp_now() + I->lim.max_seconds;
+    I->rs.stopped = 0;
+    I->rs.pending = 0;
+    interp_gc(I);
 }
 
 void interp_note_output(Interp *I, const char *path)

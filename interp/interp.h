@@ -35,12 +35,16 @@ typedef struct Limits {
     size_t max_memory;     /* bytes of objects, images and buffers */
     int max_side;          /* canvas / image side in pixels (hard cap 16384) */
     size_t max_pixel_bytes;/* bytes of RGBA per canvas / image (hard cap 256 MiB) */
+    size_t max_string;     /* bytes in one string (hard cap GFX_MAX_STRING) */
+    int max_list;          /* items in one list (hard cap GFX_MAX_LIST) */
 } Limits;
 
 #define GFX_DEFAULT_STEPS 100000000ull
 #define GFX_DEFAULT_DEPTH 1000
 #define GFX_MAX_DEPTH 100000
 #define GFX_DEFAULT_MEMORY ((size_t)2048 << 20)
+#define GFX_MAX_STRING ((size_t)1 << 30)
+#define GFX_MAX_LIST (1 << 28)
 
 /* A source text that was parsed (a script file, -e code, a REPL line). */
 typedef struct Source {
@@ -68,6 +72,8 @@ typedef struct ErrorInfo {
     TraceFrame trace[8];   /* innermost first */
     int ntrace;            /* frames stored */
     int trace_total;       /* frames there were */
+    const char *limit;     /* a reached limit's name ("steps", "string_length", ...) or NULL */
+    double limit_value;    /* the limit in force */
 } ErrorInfo;
 
 /* A protected-call boundary. */
@@ -110,12 +116,19 @@ struct Interp {
     Obj *objects;          /* every live object */
     size_t gc_bytes;       /* object bytes allocated since the last collection */
     size_t gc_threshold;
+    Obj **gray;            /* GC: marked objects whose children are still to mark */
+    size_t ngray, cap_gray;
+    bool gray_overflow;    /* GC: an object could not be queued (rescan the heap) */
+    struct ValWalk *walk;  /* containers on the path of a value walk (value.c) */
+    size_t nwalk, cap_walk;
     /* value stack: frames and temporaries, all GC roots */
     Value *stack;
     size_t sp, cap, fp;
     /* globals */
     Global *globals;
     int nglobals, cap_globals;
+    int *global_index;     /* hash of globals by name (resolve.c) */
+    int global_index_cap;
     /* limits and counters */
     Limits lim;
     uint64_t steps;
@@ -251,6 +264,29 @@ StrBuf *interp_scratch(Interp *I);
 
 /* Count n steps; raise when a step or time limit is reached. */
 void interp_steps(Interp *I, uint64_t n);
+
+/* Count n steps, checking the limits only every so often (cheap). */
+static inline void interp_tick(Interp *I, uint64_t n)
+{
+    I->steps += n;
+    if (I->steps >= I->next_check)
+        interp_steps(I, 0);
+}
+
+/* Raise the runtime error for a reached limit: the message (formatted, it
+ * names the limit and its value) at node `at` (NULL: the current call or
+ * statement), with I->err.limit = name and I->err.limit_value = value. */
+_Noreturn void interp_limit(Interp *I, const char *name, double value, const Ast *at,
+                            const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 5, 6)))
+#endif
+    ;
+
+/* A fresh budget for the next REPL line: steps and time count from now,
+ * and the garbage an earlier line left (say, at a memory limit) is freed.
+ * Call only between statements, outside interp_pcall. */
+void interp_new_budget(Interp *I);
 
 /* Seconds on a monotonic clock. */
 double interp_now(void);

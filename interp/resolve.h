@@ -27,4 +27,8 @@ void rv_resolve_chunk(Interp *I, Ast *root);
 /* Index of the global called name, declaring it (as undefined) if new. */
 int rv_global(Interp *I, const char *name);
 
+/* The position of the parameter called name of a resolved AST_FN, or -1
+ * (constant time: the resolver indexed the names in fn->ref). */
+int rv_param_index(const Ast *fn, const char *name);
+
 #endif

@@ -10,8 +10,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* {====== Constructors ======} */
-
 static uint32_t str_hash(const char *s, size_t n)
 {
     uint32_t h = 2166136261u;
@@ -22,10 +20,34 @@ static uint32_t str_hash(const char *s, size_t n)
     return h;
 }
 
+/* {====== Size limits ======} */
+
+void val_check_string(Interp *I, size_t len)
+{
+    size_t max = I->lim.max_string;
+    if (len <= max)
+        return;
+    if (max % ((size_t)1 << 20) == 0)
+        interp_limit(I, "string_length", (double)max, NULL,
+                     "string length limit of %zu MiB reached (raise it with --max-string)",
+                     max >> 20);
+    interp_limit(I, "string_length", (double)max, NULL,
+                 "string length limit of %zu bytes reached (raise it with --max-string)", max);
+}
+
+void val_check_list(Interp *I, size_t len)
+{
+    if (len > (size_t)I->lim.max_list)
+        interp_limit(I, "list_length", I->lim.max_list, NULL,
+                     "list length limit of %d items reached (raise it with --max-list)",
+                     I->lim.max_list);
+}
+
+/* {====== Constructors ======} */
+
 Value val_str(Interp *I, const char *s, size_t len)
 {
-    if (len > ((size_t)1 << 30))
-        interp_raise(I, 70, NULL, "string too long (%zu bytes)", len);
+    val_check_string(I, len);
     ObjStr *o = (ObjStr *)gfx_new_obj(I, OBJ_STR, sizeof(ObjStr) + len + 1);
     o->len = len;
     memcpy(o->chars, s, len);
@@ -53,6 +75,7 @@ Value val_strf(Interp *I, const char *fmt, ...)
 
 Value val_list(Interp *I, int cap)
 {
+    val_check_list(I, cap > 0 ? (size_t)cap : 0);
     ObjList *l = (ObjList *)gfx_new_obj(I, OBJ_LIST, sizeof(ObjList));
     l->items = NULL;
     l->len = l->cap = 0;
@@ -68,9 +91,9 @@ Value val_list(Interp *I, int cap)
 
 void val_list_push(Interp *I, ObjList *l, Value v)
 {
+    if (l->len >= I->lim.max_list)
+        val_check_list(I, (size_t)l->len + 1);
     if (l->len == l->cap) {
-        if (l->cap >= (1 << 28))
-            interp_raise(I, 70, NULL, "list too long");
         int ncap = l->cap ? l->cap * 2 : 4;
         /* v may be the only reference to an object: keep it reachable */
         interp_push(I, v);
@@ -189,20 +212,6 @@ bool val_record_get(Value rec, const char *name, Value *out)
     return false;
 }
 
-static bool format_record(StrBuf *b, Value v)
-{
-    Record *r = val_native_data(v, &record_kind);
-    if (!r)
-        return false;
-    sb_puts(b, "{");
-    for (int i = 0; i < r->n; i++) {
-        sb_printf(b, "%s%s: ", i ? ", " : "", r->names[i]);
-        val_format(b, r->vals[i], true);
-    }
-    sb_puts(b, "}");
-    return true;
-}
-
 /* {====== Inspection ======} */
 
 const char *val_type_name(Value v)
@@ -232,15 +241,93 @@ void *val_native_data(Value v, const NativeKind *k)
     return val_is(v, OBJ_NATIVE) && AS_NATIVE(v)->kind == k ? AS_NATIVE(v)->data : NULL;
 }
 
-static bool seq_equal(const Value *a, int na, const Value *b, int nb)
+/* {====== Walks over nested values ======}
+ * Comparing and printing go through nested lists, points and records with
+ * an explicit stack (I->walk) rather than recursion, so no nesting depth
+ * can exhaust the C stack. A container on the current path carries a walk
+ * bit (WALK_A; WALK_B for the right side of a comparison), which is how a
+ * list that contains itself is recognised; the entry that set a bit clears
+ * it when done, and val_walk_abort clears them all when an error unwinds. */
+
+typedef struct ValWalk {
+    Obj *a, *b;           /* the containers (b: the right side of a comparison) */
+    const Value *ia, *ib; /* their items */
+    int n, i;             /* item count, next item */
+    uint8_t set;          /* the walk bits this entry set */
+} ValWalk;
+
+enum { WALK_A = 1, WALK_B = 2 };
+
+static void walk_push(Interp *I, Obj *a, const Value *ia, Obj *b, const Value *ib, int n)
 {
-    if (na != nb)
-        return false;
-    for (int i = 0; i < na; i++)
-        if (!val_equal(a[i], b[i]))
-            return false;
-    return true;
+    if (I->nwalk == I->cap_walk) {
+        size_t ncap = I->cap_walk ? I->cap_walk * 2 : 64;
+        I->walk = gfx_realloc(I, I->walk, sizeof(ValWalk) * I->cap_walk, sizeof(ValWalk) * ncap);
+        I->cap_walk = ncap;
+    }
+    ValWalk *w = &I->walk[I->nwalk++];
+    *w = (ValWalk){a, b, ia, ib, n, 0, 0};
+    if (!(a->walk & WALK_A)) {
+        a->walk |= WALK_A;
+        w->set |= WALK_A;
+    }
+    if (b && !(b->walk & WALK_B)) {
+        b->walk |= WALK_B;
+        w->set |= WALK_B;
+    }
 }
+
+static void walk_pop(Interp *I)
+{
+    ValWalk *w = &I->walk[--I->nwalk];
+    if (w->set & WALK_A)
+        w->a->walk &= (uint8_t)~WALK_A;
+    if (w->set & WALK_B)
+        w->b->walk &= (uint8_t)~WALK_B;
+}
+
+static void walk_unwind(Interp *I, size_t base)
+{
+    while (I->nwalk > base)
+        walk_pop(I);
+}
+
+void val_walk_abort(Interp *I)
+{
+    walk_unwind(I, 0);
+}
+
+void val_walk_free(Interp *I)
+{
+    val_walk_abort(I);
+    gfx_free(I, I->walk, sizeof(ValWalk) * I->cap_walk);
+    I->walk = NULL;
+    I->cap_walk = 0;
+}
+
+/* The items of a list or point (and with records, of a record). */
+static bool items_of(Value v, bool records, const Value **items, int *n)
+{
+    if (val_is(v, OBJ_LIST)) {
+        *items = AS_LIST(v)->items;
+        *n = AS_LIST(v)->len;
+        return true;
+    }
+    if (val_is(v, OBJ_TUPLE)) {
+        *items = AS_TUPLE(v)->items;
+        *n = AS_TUPLE(v)->len;
+        return true;
+    }
+    Record *r = records ? val_native_data(v, &record_kind) : NULL;
+    if (r) {
+        *items = r->vals;
+        *n = r->n;
+        return true;
+    }
+    return false;
+}
+
+/* {====== Equality ======} */
 
 /* Transforms are equal when every entry agrees to within 1e-9 (relative to
  * the entry's size): composites computed two ways differ in the last bits. */
@@ -262,22 +349,26 @@ static bool color_num_equal(Color c, double n)
     return c.index != COLOR_RGB && n == (double)c.index;
 }
 
-static bool obj_equal(Value a, Value b)
+enum { EQ_NO = 0, EQ_YES = 1, EQ_ITEMS = 2 };
+
+/* Compare two objects as far as can be done without their items: EQ_ITEMS
+ * means two distinct lists (or points) of the same length, equal if their
+ * items are. */
+static int obj_equal(Value a, Value b)
 {
     Obj *x = a.as.obj, *y = b.as.obj;
     if (x == y)
-        return true;
+        return EQ_YES;
     if (x->type != y->type)
-        return false;
+        return EQ_NO;
     switch (x->type) {
     case OBJ_STR:
         return AS_STR(a)->len == AS_STR(b)->len &&
                memcmp(AS_STR(a)->chars, AS_STR(b)->chars, AS_STR(a)->len) == 0;
     case OBJ_LIST:
-        return seq_equal(AS_LIST(a)->items, AS_LIST(a)->len, AS_LIST(b)->items, AS_LIST(b)->len);
+        return AS_LIST(a)->len != AS_LIST(b)->len ? EQ_NO : AS_LIST(a)->len ? EQ_ITEMS : EQ_YES;
     case OBJ_TUPLE:
-        return seq_equal(AS_TUPLE(a)->items, AS_TUPLE(a)->len, AS_TUPLE(b)->items,
-                         AS_TUPLE(b)->len);
+        return AS_TUPLE(a)->len != AS_TUPLE(b)->len ? EQ_NO : EQ_ITEMS;
     case OBJ_RANGE:
         return AS_RANGE(a)->start == AS_RANGE(b)->start && AS_RANGE(a)->end == AS_RANGE(b)->end &&
                AS_RANGE(a)->step == AS_RANGE(b)->step;
@@ -285,21 +376,21 @@ static bool obj_equal(Value a, Value b)
     case OBJ_BUILTIN:
         return ((ObjBuiltin *)x)->bi == ((ObjBuiltin *)y)->bi;
     default:
-        return false;
+        return EQ_NO;
     }
 }
 
-bool val_equal(Value a, Value b)
+static int shallow_equal(Value a, Value b)
 {
     if (a.type == VAL_COLOR && b.type == VAL_NUM)
         return color_num_equal(a.as.color, b.as.num);
     if (a.type == VAL_NUM && b.type == VAL_COLOR)
         return color_num_equal(b.as.color, a.as.num);
     if (a.type != b.type)
-        return false;
+        return EQ_NO;
     switch (a.type) {
     case VAL_UNDEF:
-    case VAL_NIL: return true;
+    case VAL_NIL: return EQ_YES;
     case VAL_BOOL: return a.as.b == b.as.b;
     case VAL_NUM: return a.as.num == b.as.num;
     case VAL_COLOR:
@@ -309,6 +400,47 @@ bool val_equal(Value a, Value b)
                a.as.color.b == b.as.color.b && a.as.color.a == b.as.color.a;
     default: return obj_equal(a, b);
     }
+}
+
+static void push_pair(Interp *I, Value a, Value b)
+{
+    const Value *ia = NULL, *ib = NULL;
+    int n = 0;
+    items_of(a, false, &ia, &n);
+    items_of(b, false, &ib, &n);
+    walk_push(I, a.as.obj, ia, b.as.obj, ib, n);
+}
+
+bool val_equal(Interp *I, Value a, Value b)
+{
+    int eq = shallow_equal(a, b);
+    if (eq != EQ_ITEMS)
+        return eq == EQ_YES;
+    size_t base = I->nwalk;
+    push_pair(I, a, b);
+    while (I->nwalk > base) {
+        ValWalk *w = &I->walk[I->nwalk - 1];
+        if (w->i == w->n) {
+            walk_pop(I);
+            continue;
+        }
+        Value x = w->ia[w->i], y = w->ib[w->i];
+        w->i++;
+        interp_tick(I, 1);
+        eq = shallow_equal(x, y);
+        if (eq == EQ_NO) {
+            walk_unwind(I, base);
+            return false;
+        }
+        if (eq == EQ_YES)
+            continue;
+        /* both already on the path: comparing them would go round forever */
+        if ((x.as.obj->walk & WALK_A) && (y.as.obj->walk & WALK_B))
+            interp_raise(I, 70, NULL, "cannot compare two %ss that both contain themselves",
+                         val_is(x, OBJ_LIST) ? "list" : "point");
+        push_pair(I, x, y);
+    }
+    return true;
 }
 
 /* {====== Text buffers ======} */
@@ -385,17 +517,6 @@ void val_format_num(char *buf, size_t cap, double n)
         snprintf(buf, cap, "0");
 }
 
-static void format_seq(StrBuf *b, const Value *items, int n, const char *open, const char *close)
-{
-    sb_puts(b, open);
-    for (int i = 0; i < n; i++) {
-        if (i)
-            sb_puts(b, ", ");
-        val_format(b, items[i], true);
-    }
-    sb_puts(b, close);
-}
-
 static void format_color(StrBuf *b, Color c)
 {
     static const char *const names[16] = {
@@ -429,6 +550,7 @@ static void format_matrix(StrBuf *b, const ObjXform *x)
     }
 }
 
+/* Everything but the items of lists, points and records. */
 static void format_obj(StrBuf *b, Value v, bool quote)
 {
     char num[64], num2[64], num3[64];
@@ -440,8 +562,6 @@ static void format_obj(StrBuf *b, Value v, bool quote)
         if (quote)
             sb_puts(b, "\"");
         break;
-    case OBJ_LIST: format_seq(b, AS_LIST(v)->items, AS_LIST(v)->len, "[", "]"); break;
-    case OBJ_TUPLE: format_seq(b, AS_TUPLE(v)->items, AS_TUPLE(v)->len, "(", ")"); break;
     case OBJ_RANGE:
         val_format_num(num, sizeof num, AS_RANGE(v)->start);
         val_format_num(num2, sizeof num2, AS_RANGE(v)->end);
@@ -454,14 +574,12 @@ static void format_obj(StrBuf *b, Value v, bool quote)
     case OBJ_XFORM: format_matrix(b, AS_XFORM(v)); break;
     case OBJ_FN: sb_printf(b, "<fn %s>", AS_FN(v)->name); break;
     case OBJ_BUILTIN: sb_printf(b, "<builtin %s>", ((ObjBuiltin *)v.as.obj)->bi->name); break;
-    case OBJ_NATIVE:
-        if (!format_record(b, v))
-            bi_format_native(b, v);
-        break;
+    case OBJ_NATIVE: bi_format_native(b, v); break;
+    default: break;
     }
 }
 
-void val_format(StrBuf *b, Value v, bool quote)
+static void format_leaf(StrBuf *b, Value v, bool quote)
 {
     char num[64];
     switch (v.type) {
@@ -474,5 +592,52 @@ void val_format(StrBuf *b, Value v, bool quote)
         break;
     case VAL_COLOR: format_color(b, v.as.color); break;
     default: format_obj(b, v, quote); break;
+    }
+}
+
+/* Brackets of a container: [list], (point), {record}. */
+static const char *brackets(const Obj *o)
+{
+    return o->type == OBJ_LIST ? "[]" : o->type == OBJ_TUPLE ? "()" : "{}";
+}
+
+static void open_container(Interp *I, StrBuf *b, Value v, const Value *items, int n)
+{
+    sb_add(b, brackets(v.as.obj), 1);
+    walk_push(I, v.as.obj, items, NULL, NULL, n);
+}
+
+void val_format(Interp *I, StrBuf *b, Value v, bool quote)
+{
+    const Value *items;
+    int n;
+    if (!items_of(v, true, &items, &n)) {
+        format_leaf(b, v, quote);
+        val_check_string(I, b->len);
+        return;
+    }
+    size_t base = I->nwalk;
+    open_container(I, b, v, items, n);
+    while (I->nwalk > base) {
+        ValWalk *w = &I->walk[I->nwalk - 1];
+        if (w->i == w->n) {
+            sb_add(b, brackets(w->a) + 1, 1);
+            walk_pop(I);
+            continue;
+        }
+        int i = w->i++;
+        if (i)
+            sb_puts(b, ", ");
+        if (w->a->type == OBJ_NATIVE)
+            sb_printf(b, "%s: ", ((Record *)((ObjNative *)w->a)->data)->names[i]);
+        Value c = w->ia[i];
+        interp_tick(I, 1);
+        if (!items_of(c, true, &items, &n))
+            format_leaf(b, c, true);
+        else if (c.as.obj->walk & WALK_A)
+            sb_puts(b, c.as.obj->type == OBJ_LIST ? "[...]" : c.as.obj->type == OBJ_TUPLE ? "(...)" : "{...}");
+        else
+            open_container(I, b, c, items, n);
+        val_check_string(I, b->len);
     }
 }

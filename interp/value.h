@@ -59,6 +59,7 @@ struct Obj {
     size_t size;     /* bytes charged to the memory limit */
     uint8_t type;    /* an ObjType */
     uint8_t marked;  /* GC mark */
+    uint8_t walk;    /* on the path of a value walk (value.c: cycle detection) */
 };
 
 typedef struct ObjStr {
@@ -165,6 +166,11 @@ bool val_record_get(Value rec, const char *name, Value *out);
 /* Append to a list (grows through the funnel). */
 void val_list_push(Interp *I, ObjList *l, Value v);
 
+/* Raise the limit error (string_length, list_length) unless a string of
+ * len bytes / a list of len items is within the limits in force. */
+void val_check_string(Interp *I, size_t len);
+void val_check_list(Interp *I, size_t len);
+
 /* {====== Inspection ======} */
 
 /* The name used in messages: "number", "string", "list", "point", "image"... */
@@ -177,8 +183,18 @@ static inline bool val_truthy(Value v)
 }
 
 /* Deep equality (numbers by value, lists/tuples element-wise, colours by
- * RGBA — a palette colour also equals the number of its index). */
-bool val_equal(Value a, Value b);
+ * RGBA — a palette colour also equals the number of its index). Iterative:
+ * values nested any depth compare without growing the C stack; each item
+ * compared counts a step; two values that both contain themselves (so that
+ * comparing them would never end) are an error. */
+bool val_equal(Interp *I, Value a, Value b);
+
+/* Abandon the value walks in progress (the error boundary calls this when
+ * an error unwinds out of one): clears their marks on objects. */
+void val_walk_abort(Interp *I);
+
+/* Free the walks' stack (interp_free). */
+void val_walk_free(Interp *I);
 
 /* Native data of kind k, or NULL if v is not such a value. */
 void *val_native_data(Value v, const NativeKind *k);
@@ -200,8 +216,13 @@ void sb_printf(StrBuf *b, const char *fmt, ...)
 #endif
     ;
 
-/* Append v's printed form; quote: strings inside lists are quoted. */
-void val_format(StrBuf *b, Value v, bool quote);
+/* Append v's printed form; quote: strings inside lists are quoted (at the
+ * top level only when quote is set). Iterative, so nesting depth is not
+ * limited by the C stack; a list that contains itself prints as [...] where
+ * it recurs; each item printed counts a step, and text longer than the
+ * string-length limit is an error (so b should be interp_scratch(I), which
+ * an error cannot leak). */
+void val_format(Interp *I, StrBuf *b, Value v, bool quote);
 
 /* Shortest text that reads back as n; integers without a decimal point. */
 void val_format_num(char *buf, size_t cap, double n);

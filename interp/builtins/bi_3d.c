@@ -162,7 +162,7 @@ static M3Vec3 point_arg(Interp *I, BiArgs *a, int i)
     M3Vec3 p;
     if (!point3_of(a->v[i], &p)) {
         StrBuf *sb = interp_scratch(I);
-        val_format(sb, a->v[i], true);
+        val_format(I, sb, a->v[i], true);
         bi_arg_error(I, a, i, "coordinates must be finite, got %.60s", sb->s);
     }
     return p;

@@ -19,7 +19,7 @@ static Value bi_print(Interp *I, BiArgs *a)
     for (int i = 0; i < a->nrest; i++) {
         if (i)
             sb_puts(sb, " ");
-        val_format(sb, a->rest[i], false);
+        val_format(I, sb, a->rest[i], false);
     }
     sb_puts(sb, "\n");
     fwrite(sb->s, 1, sb->len, I->out);
@@ -29,7 +29,7 @@ static Value bi_print(Interp *I, BiArgs *a)
 static Value bi_tostr(Interp *I, BiArgs *a)
 {
     StrBuf *sb = interp_scratch(I);
-    val_format(sb, a->v[0], false);
+    val_format(I, sb, a->v[0], false);
     return val_str(I, sb->s ? sb->s : "", sb->len);
 }
 
@@ -148,18 +148,25 @@ static Value bi_clamp(Interp *I, BiArgs *a)
     return val_num(x < lo ? lo : x > hi ? hi : x);
 }
 
-static Value lerp_value(Interp *I, BiArgs *a, Value x, Value y, double t);
+static Value lerp_value(Interp *I, BiArgs *a, Value x, Value y, double t, int depth);
 
-static Value lerp_seq(Interp *I, BiArgs *a, const Value *x, const Value *y, int n, double t)
+static Value lerp_seq(Interp *I, BiArgs *a, const Value *x, const Value *y, int n, double t,
+                      int depth)
 {
     Value out = val_tuple(I, n);
-    for (int i = 0; i < n; i++)
-        AS_TUPLE(out)->items[i] = lerp_value(I, a, x[i], y[i], t);
+    interp_push(I, out);
+    for (int i = 0; i < n; i++) {
+        interp_tick(I, 1);
+        AS_TUPLE(out)->items[i] = lerp_value(I, a, x[i], y[i], t, depth + 1);
+    }
+    interp_popn(I, 1);
     return out;
 }
 
-static Value lerp_value(Interp *I, BiArgs *a, Value x, Value y, double t)
+static Value lerp_value(Interp *I, BiArgs *a, Value x, Value y, double t, int depth)
 {
+    if (depth > 64)
+        bi_error(I, "points nested too deeply to interpolate (more than 64 levels)");
     if (x.type == VAL_NUM && y.type == VAL_NUM)
         return val_num(x.as.num + (y.as.num - x.as.num) * t);
     if (x.type == VAL_COLOR && y.type == VAL_COLOR) {
@@ -172,7 +179,7 @@ static Value lerp_value(Interp *I, BiArgs *a, Value x, Value y, double t)
         return val_color(o);
     }
     if (val_is(x, OBJ_TUPLE) && val_is(y, OBJ_TUPLE) && AS_TUPLE(x)->len == AS_TUPLE(y)->len)
-        return lerp_seq(I, a, AS_TUPLE(x)->items, AS_TUPLE(y)->items, AS_TUPLE(x)->len, t);
+        return lerp_seq(I, a, AS_TUPLE(x)->items, AS_TUPLE(y)->items, AS_TUPLE(x)->len, t, depth);
     bi_error(I, "cannot interpolate between %s and %s", val_type_name(x), val_type_name(y));
 }
 
@@ -183,7 +190,7 @@ static Value bi_lerp(Interp *I, BiArgs *a)
         if (!(t >= 0 && t <= 1))
             t = t < 0 ? 0 : 1;
     }
-    return lerp_value(I, a, a->v[0], a->v[1], t);
+    return lerp_value(I, a, a->v[0], a->v[1], t, 0);
 }
 
 static Value bi_random(Interp *I, BiArgs *a)
@@ -292,7 +299,7 @@ static Value bi_join(Interp *I, BiArgs *a)
     for (int i = 0; i < l->len; i++) {
         if (i)
             sb_puts(sb, sep);
-        val_format(sb, l->items[i], false);
+        val_format(I, sb, l->items[i], false);
     }
     return val_str(I, sb->s ? sb->s : "", sb->len);
 }
@@ -443,7 +450,7 @@ static Value bi_contains(Interp *I, BiArgs *a)
     const Value *it = val_is(c, OBJ_LIST) ? AS_LIST(c)->items : AS_TUPLE(c)->items;
     int n = val_is(c, OBJ_LIST) ? AS_LIST(c)->len : AS_TUPLE(c)->len;
     for (int i = 0; i < n; i++)
-        if (val_equal(it[i], a->v[1]))
+        if (val_equal(I, it[i], a->v[1]))
             return val_bool(true);
     return val_bool(false);
 }

@@ -10,14 +10,12 @@
 #include <stdlib.h>
 #include <unistd.h>
 
-static const char *fmt(Value v)
+static const char *fmt(Interp *I, Value v)
 {
     static char buf[256];
-    StrBuf sb;
-    sb_init(&sb);
-    val_format(&sb, v, true);
-    snprintf(buf, sizeof buf, "%s", sb.s ? sb.s : "");
-    sb_free(&sb);
+    StrBuf *sb = interp_scratch(I);
+    val_format(I, sb, v, true);
+    snprintf(buf, sizeof buf, "%s", sb->s ? sb->s : "");
     return buf;
 }
 
@@ -47,22 +45,22 @@ static void build_values(Interp *I, void *ud)
     val_list_push(I, AS_LIST(l), val_num(1));
     val_list_push(I, AS_LIST(l), val_cstr(I, "two"));
     val_list_push(I, AS_LIST(l), val_point(I, 3, 4.5));
-    CHECK_STR(fmt(l), "[1, \"two\", (3, 4.5)]");
+    CHECK_STR(fmt(I, l), "[1, \"two\", (3, 4.5)]");
     Value m = val_list(I, 0);
     interp_push(I, m);
     val_list_push(I, AS_LIST(m), val_num(1));
     val_list_push(I, AS_LIST(m), val_cstr(I, "two"));
     val_list_push(I, AS_LIST(m), val_point(I, 3, 4.5));
-    CHECK(val_equal(l, m));
+    CHECK(val_equal(I, l, m));
     val_list_push(I, AS_LIST(m), val_nil());
-    CHECK(!val_equal(l, m));
+    CHECK(!val_equal(I, l, m));
     double id[9] = {1, 0, 10, 0, 1, 20, 0, 0, 1};
-    CHECK_STR(fmt(val_xform(I, 2, id)), "[1  0  10]\n[0  1  20]\n[0  0   1]");
+    CHECK_STR(fmt(I, val_xform(I, 2, id)), "[1  0  10]\n[0  1  20]\n[0  0   1]");
     Color red = {0xAA, 0, 0, 255, 4}, rgb = {0xAA, 0, 0, 255, COLOR_RGB};
-    CHECK(val_equal(val_color(red), val_num(4)));
-    CHECK(val_equal(val_color(red), val_color(rgb)));
-    CHECK_STR(fmt(val_color(red)), "RED");
-    CHECK_STR(fmt(val_color(rgb)), "#aa0000");
+    CHECK(val_equal(I, val_color(red), val_num(4)));
+    CHECK(val_equal(I, val_color(red), val_color(rgb)));
+    CHECK_STR(fmt(I, val_color(red)), "RED");
+    CHECK_STR(fmt(I, val_color(rgb)), "#aa0000");
     interp_popn(I, 2);
 }
 

@@ -347,6 +347,7 @@ static Value tween_seq(Interp *I, Value a, Value b, double k, int depth)
     for (int i = 0; i < na; i++) {
         Value ai = tuple ? AS_TUPLE(a)->items[i] : AS_LIST(a)->items[i];
         Value bi = val_is(b, OBJ_TUPLE) ? AS_TUPLE(b)->items[i] : AS_LIST(b)->items[i];
+        interp_tick(I, 1); /* shared sublists make the work grow faster than the depth */
         Value v = tween_value(I, ai, bi, k, depth + 1);
         if (tuple)
             AS_TUPLE(out)->items[i] = v;
