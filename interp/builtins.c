@@ -5,6 +5,7 @@
 #include "bgi/bgi.h"
 #include "eval.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -513,6 +514,10 @@ static void check_type(Interp *I, BiArgs *a, int i, const BiParam *p)
             if (isnan(v->as.num))
                 bi_arg_error(I, a, i, "number expected, got nan");
             v->as.num = bi_to_int(v->as.num);
+            /* as C converts to int, where C is defined: an int parameter
+             * holds a value that any (int) cast in a binding can take */
+            if (!(v->as.num >= INT_MIN && v->as.num <= INT_MAX))
+                bi_arg_error(I, a, i, "number out of range, got %g", v->as.num);
         }
         return;
     }

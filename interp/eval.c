@@ -238,7 +238,7 @@ static Value xform_mul(Interp *I, const Ast *n, Value a, Value b)
 
 static Value compare_strings(Interp *I, const Ast *n, int op, Value a, Value b)
 {
-    int c = strcmp(AS_STR(a)->chars, AS_STR(b)->chars);
+    int c = val_str_compare(AS_STR(a), AS_STR(b));
     switch (op) {
     case '<': return val_bool(c < 0);
     case '>': return val_bool(c > 0);
@@ -1222,12 +1222,12 @@ void ev_run_chunk(Interp *I, const Ast *root, bool repl)
             exec_fn(I, root->items[i]);
     for (int i = 0; i < root->nitems; i++) {
         const Ast *s = root->items[i];
+        I->cur_stmt = s; /* an error without a node of its own points here */
         step(I);
         interp_gc_maybe(I);
         if (s->kind == AST_FN)
             continue;
         if (repl && s->kind == AST_EXPR) {
-            I->cur_stmt = s;
             echo(I, EVAL(s->a));
             I->pending = EV_NORMAL;
         } else {

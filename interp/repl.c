@@ -82,6 +82,7 @@ int cli_repl(Interp *I, const Options *o)
         free(line);
         if (interp_check_complete(I, buf, len) < 0)
             continue; /* incomplete: read a continuation line */
+        interp_new_budget(I); /* a limit reached by one line does not end the next */
         if (interp_run(I, "<repl>", buf, len, true))
             diag_print(stderr, &I->err);
         fflush(I->out);

@@ -236,6 +236,13 @@ const char *val_type_name(Value v)
     }
 }
 
+int val_str_compare(const ObjStr *a, const ObjStr *b)
+{
+    size_t n = a->len < b->len ? a->len : b->len;
+    int c = memcmp(a->chars, b->chars, n);
+    return c ? c : (a->len > b->len) - (a->len < b->len);
+}
+
 void *val_native_data(Value v, const NativeKind *k)
 {
     return val_is(v, OBJ_NATIVE) && AS_NATIVE(v)->kind == k ? AS_NATIVE(v)->data : NULL;

@@ -196,6 +196,9 @@ void val_walk_abort(Interp *I);
 /* Free the walks' stack (interp_free). */
 void val_walk_free(Interp *I);
 
+/* Byte order of two strings (a prefix comes first): <0, 0 or >0. */
+int val_str_compare(const ObjStr *a, const ObjStr *b);
+
 /* Native data of kind k, or NULL if v is not such a value. */
 void *val_native_data(Value v, const NativeKind *k);
 

@@ -1,4 +1,5 @@
 /* bi_core: printing, maths, strings, lists, colours and state push/pop. */
+#define _GNU_SOURCE /* memmem (POSIX.1-2024; glibc and musl declare it for _GNU_SOURCE) */
 #include "builtins/image/bi_img.h"
 #include "builtins.h"
 #include "image/colorspace.h"
@@ -43,14 +44,14 @@ static Value bi_num_of(Interp *I, BiArgs *a)
     if (v.type == VAL_COLOR && v.as.color.index != COLOR_RGB)
         return val_num(v.as.color.index);
     if (val_is(v, OBJ_STR)) {
-        const char *s = AS_STR(v)->chars;
+        const char *s = AS_STR(v)->chars, *stop = s + AS_STR(v)->len;
         char *end;
         double d = strtod(s, &end);
-        while (*end == ' ')
+        while (end < stop && *end == ' ')
             end++;
-        if (end != s && *end == 0)
+        if (end != s && end == stop)
             return val_num(d);
-        bi_arg_error(I, a, 0, "'%s' is not a number", s);
+        bi_arg_error(I, a, 0, "'%.60s' is not a number", s);
     }
     bi_arg_error(I, a, 0, "cannot convert %s to a number", val_type_name(v));
 }
@@ -210,7 +211,11 @@ static Value bi_random(Interp *I, BiArgs *a)
 
 static Value bi_seed(Interp *I, BiArgs *a)
 {
-    xm_seed(I->rng, (uint64_t)(int64_t)NUM(0));
+    double n = NUM(0);
+    /* any whole number a double holds exactly (fractions are cut, as in C) */
+    if (!(fabs(n) < 9007199254740992.0))
+        bi_arg_error(I, a, 0, "seed must be a number from -2^53 to 2^53, got %g", n);
+    xm_seed(I->rng, (uint64_t)(int64_t)n);
     return val_nil();
 }
 
@@ -264,41 +269,58 @@ static Value bi_substr(Interp *I, BiArgs *a)
     return val_str(I, s->chars + (size_t)start, (size_t)n);
 }
 
+/* Strings are byte sequences that may hold NUL bytes: every string builtin
+ * works on lengths, never on C strings. memmem is linear in the length of
+ * the text (glibc's two-way search), so no text makes a search slow. */
+static const char *find_in(const ObjStr *s, size_t from, const ObjStr *part)
+{
+    return memmem(s->chars + from, s->len - from, part->chars, part->len);
+}
+
 static Value bi_find(Interp *I, BiArgs *a)
 {
     (void)I;
-    const char *h = bi_str(a, 0), *p = strstr(h, bi_str(a, 1));
-    return val_num(p ? (double)(p - h) : -1);
+    const ObjStr *s = AS_STR(a->v[0]);
+    const char *p = find_in(s, 0, AS_STR(a->v[1]));
+    return val_num(p ? (double)(p - s->chars) : -1);
 }
 
 static Value bi_split(Interp *I, BiArgs *a)
 {
-    const char *s = bi_str(a, 0), *sep = a->given[1] ? bi_str(a, 1) : " ";
-    size_t seplen = strlen(sep);
-    if (seplen == 0)
+    const ObjStr *s = AS_STR(a->v[0]);
+    const ObjStr *sep = a->given[1] ? AS_STR(a->v[1]) : AS_STR(val_cstr(I, " "));
+    if (sep->len == 0)
         bi_arg_error(I, a, 1, "separator must not be empty");
     Value out = val_list(I, 0);
     interp_push(I, out);
-    for (;;) {
-        const char *p = strstr(s, sep);
-        size_t n = p ? (size_t)(p - s) : strlen(s);
-        val_list_push(I, AS_LIST(out), val_str(I, s, n));
+    for (size_t at = 0;;) {
+        const char *p = find_in(s, at, sep);
+        size_t n = p ? (size_t)(p - s->chars) - at : s->len - at;
+        interp_tick(I, 1);
+        val_list_push(I, AS_LIST(out), val_str(I, s->chars + at, n));
         if (!p)
             break;
-        s = p + seplen;
+        at += n + sep->len;
     }
     interp_popn(I, 1);
     return out;
 }
 
+/* Append n bytes to the scratch text, within the string-length limit. */
+static void add_text(Interp *I, StrBuf *sb, const char *s, size_t n)
+{
+    val_check_string(I, sb->len + n);
+    sb_add(sb, s, n);
+}
+
 static Value bi_join(Interp *I, BiArgs *a)
 {
     ObjList *l = AS_LIST(a->v[0]);
-    const char *sep = a->given[1] ? bi_str(a, 1) : "";
+    const ObjStr *sep = a->given[1] ? AS_STR(a->v[1]) : NULL;
     StrBuf *sb = interp_scratch(I);
     for (int i = 0; i < l->len; i++) {
-        if (i)
-            sb_puts(sb, sep);
+        if (i && sep)
+            add_text(I, sb, sep->chars, sep->len);
         val_format(I, sb, l->items[i], false);
     }
     return val_str(I, sb->s ? sb->s : "", sb->len);
@@ -306,16 +328,17 @@ static Value bi_join(Interp *I, BiArgs *a)
 
 static Value bi_replace(Interp *I, BiArgs *a)
 {
-    const char *s = bi_str(a, 0), *from = bi_str(a, 1), *to = bi_str(a, 2);
-    size_t fl = strlen(from);
-    if (fl == 0)
+    const ObjStr *s = AS_STR(a->v[0]), *from = AS_STR(a->v[1]), *to = AS_STR(a->v[2]);
+    if (from->len == 0)
         bi_arg_error(I, a, 1, "text to replace must not be empty");
     StrBuf *sb = interp_scratch(I);
-    for (const char *p; (p = strstr(s, from)); s = p + fl) {
-        sb_add(sb, s, (size_t)(p - s));
-        sb_puts(sb, to);
+    size_t at = 0;
+    for (const char *p; (p = find_in(s, at, from)); at = (size_t)(p - s->chars) + from->len) {
+        interp_tick(I, 1);
+        add_text(I, sb, s->chars + at, (size_t)(p - s->chars) - at);
+        add_text(I, sb, to->chars, to->len);
     }
-    sb_puts(sb, s);
+    add_text(I, sb, s->chars + at, s->len - at);
     return val_str(I, sb->s ? sb->s : "", sb->len);
 }
 
@@ -406,12 +429,18 @@ static Value bi_reverse(Interp *I, BiArgs *a)
     return a->v[0];
 }
 
+/* A total order (qsort needs one): numbers with nan last, strings by bytes
+ * (a prefix first). */
 static int cmp_values(const void *x, const void *y)
 {
     const Value *a = x, *b = y;
-    if (a->type == VAL_NUM && b->type == VAL_NUM)
-        return (a->as.num > b->as.num) - (a->as.num < b->as.num);
-    return strcmp(AS_STR(*a)->chars, AS_STR(*b)->chars);
+    if (a->type == VAL_NUM && b->type == VAL_NUM) {
+        double p = a->as.num, q = b->as.num;
+        if (isnan(p) || isnan(q))
+            return isnan(p) - isnan(q);
+        return (p > q) - (p < q);
+    }
+    return val_str_compare(AS_STR(*a), AS_STR(*b));
 }
 
 static Value bi_sort(Interp *I, BiArgs *a)
@@ -446,7 +475,7 @@ static Value bi_contains(Interp *I, BiArgs *a)
     (void)I;
     Value c = a->v[0];
     if (val_is(c, OBJ_STR))
-        return val_bool(val_is(a->v[1], OBJ_STR) && strstr(AS_STR(c)->chars, AS_STR(a->v[1])->chars));
+        return val_bool(val_is(a->v[1], OBJ_STR) && find_in(AS_STR(c), 0, AS_STR(a->v[1])));
     const Value *it = val_is(c, OBJ_LIST) ? AS_LIST(c)->items : AS_TUPLE(c)->items;
     int n = val_is(c, OBJ_LIST) ? AS_LIST(c)->len : AS_TUPLE(c)->len;
     for (int i = 0; i < n; i++)

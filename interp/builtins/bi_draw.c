@@ -316,7 +316,7 @@ static Value bi_setlinestyle(Interp *I, BiArgs *a)
     if (th < 1 || th > D2_MAX_THICKNESS)
         bi_arg_error(I, a, 2, "thickness must be 1..%d, got %d", D2_MAX_THICKNESS, th);
     double up = bi_num(a, 1);
-    if (up < 0 || up > 65535)
+    if (!(up >= 0 && up <= 65535))
         bi_arg_error(I, a, 1, "the pattern is a 16-bit number 0..65535, got %g", up);
     check(I, bgi_setlinestyle(&I->rs, &I->gs.bgi, style, (unsigned)up, th));
     return val_nil();

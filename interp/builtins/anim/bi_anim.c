@@ -276,7 +276,8 @@ static int frame_delay_of(const Timeline *tl, int k)
 {
     if (tl->delay >= 0)
         return tl->delay;
-    return (int)(floor(100.0 * (k + 1) / tl->fps + 0.5) - floor(100.0 * k / tl->fps + 0.5));
+    double d = floor(100.0 * (k + 1) / tl->fps + 0.5) - floor(100.0 * k / tl->fps + 0.5);
+    return d < 1 ? 1 : d > 65535 ? 65535 : (int)d; /* fps was checked: only rounding is left */
 }
 
 /* Put back what a timeline changed (also when its block raised). */
@@ -310,9 +311,10 @@ static void check_timing(Interp *I, BiArgs *a, Timeline *tl)
     }
     if (a->given[2]) {
         double f = bi_num(a, 2);
-        if (!(f > 0 && f <= 100))
-            bi_arg_error(I, a, 2, "fps must be above 0 and at most 100 (GIF delays are "
-                         "hundredths of a second), got %g", f);
+        /* a GIF frame lasts 1 to 65535 hundredths of a second */
+        if (!(f >= 100.0 / 65535 && f <= 100))
+            bi_arg_error(I, a, 2, "fps must be from 0.001526 to 100 (a GIF frame lasts 0.01 to "
+                         "655.35 seconds), got %g", f);
         tl->fps = f;
         tl->delay = -1;
     }

@@ -762,7 +762,8 @@ static void check_rc(Interp *I, int rc)
 
 static Value bi_delete_layer(Interp *I, BiArgs *a)
 {
-    check_rc(I, img_doc_remove(&I->rs, I->doc, layer_arg_index(I, a, 0)));
+    int i = layer_arg_index(I, a, 0); /* creates the document: before reading I->doc */
+    check_rc(I, img_doc_remove(&I->rs, I->doc, i));
     return val_nil();
 }
 
@@ -777,13 +778,15 @@ static Value bi_rename_layer(Interp *I, BiArgs *a)
 
 static Value bi_raise_layer(Interp *I, BiArgs *a)
 {
-    check_rc(I, img_doc_raise(&I->rs, I->doc, layer_arg_index(I, a, 0)));
+    int i = layer_arg_index(I, a, 0); /* creates the document: before reading I->doc */
+    check_rc(I, img_doc_raise(&I->rs, I->doc, i));
     return val_nil();
 }
 
 static Value bi_lower_layer(Interp *I, BiArgs *a)
 {
-    check_rc(I, img_doc_lower(&I->rs, I->doc, layer_arg_index(I, a, 0)));
+    int i = layer_arg_index(I, a, 0); /* creates the document: before reading I->doc */
+    check_rc(I, img_doc_lower(&I->rs, I->doc, i));
     return val_nil();
 }
 
@@ -825,7 +828,8 @@ static Value bi_duplicate_layer(Interp *I, BiArgs *a)
 
 static Value bi_merge_down(Interp *I, BiArgs *a)
 {
-    check_rc(I, img_doc_merge_down(&I->rs, I->doc, layer_arg_index(I, a, 0)));
+    int i = layer_arg_index(I, a, 0); /* creates the document: before reading I->doc */
+    check_rc(I, img_doc_merge_down(&I->rs, I->doc, i));
     return val_nil();
 }
 
