@@ -42,6 +42,9 @@ static const char usage_text[] =
     "  --max-memory MIB    memory limit (default 2048)\n"
     "  --max-side N        largest canvas or image side (default and maximum 16384)\n"
     "  --max-pixels MIB    largest canvas or image in MiB of RGBA (default and maximum 256)\n"
+    "  --max-string MIB    longest string, in MiB (default and maximum 1024)\n"
+    "  --max-list N        most items in a list (default and maximum 268435456)\n"
+    "  --fail-alloc N      for testing: make the Nth allocation fail (out of memory)\n"
     "  --list-builtins     list every builtin function (--markdown for docs/builtins.md)\n"
     "  -q, --quiet         no notes on standard error\n"
     "  -h, --help          this help\n"
@@ -91,8 +94,14 @@ static int parse_limit(Options *o, const char *opt, const char *val)
         o->lim.max_side = (int)d;
     else if (strcmp(opt, "--max-pixels") == 0 && parse_number(val, 1, 256, &d))
         o->lim.max_pixel_bytes = (size_t)d << 20;
+    else if (strcmp(opt, "--max-string") == 0 && parse_number(val, 1.0 / (1 << 20), 1024, &d))
+        o->lim.max_string = (size_t)(d * (1 << 20));
+    else if (strcmp(opt, "--max-list") == 0 && parse_number(val, 1, GFX_MAX_LIST, &d))
+        o->lim.max_list = (int)d;
     else if (strcmp(opt, "--frame") == 0 && parse_number(val, 0, 1e9, &d))
         o->frame = (long)d;
+    else if (strcmp(opt, "--fail-alloc") == 0 && parse_number(val, 1, 1e18, &d))
+        o->fail_alloc = (uint64_t)d;
     else
         return bad_usage("bad value for option: %s", opt);
     return 0;
@@ -133,7 +142,8 @@ static int parse_option(Options *o, int argc, char **argv, int *i)
             return rc;
     } else if (strncmp(a, "-D", 2) == 0) {
         return parse_define(o, a + 2);
-    } else if (strncmp(a, "--max-", 6) == 0 || strcmp(a, "--frame") == 0) {
+    } else if (strncmp(a, "--max-", 6) == 0 || strcmp(a, "--frame") == 0 ||
+               strcmp(a, "--fail-alloc") == 0) {
         int rc = parse_limit(o, a, next);
         if (rc)
             return rc;
@@ -238,8 +248,10 @@ static Value define_value(Interp *I, const char *s)
     return val_cstr(I, s);
 }
 
-static void apply_defines(Interp *I, const Options *o)
+/* -D definitions, run inside interp_pcall (they allocate). */
+static void apply_defines(Interp *I, void *ud)
 {
+    const Options *o = ud;
     for (int i = 0; i < o->ndefs; i++) {
         char name[128];
         size_t n = (size_t)(o->defs[i].value - 1 - o->defs[i].name);
@@ -440,7 +452,10 @@ static int setup(Interp *I, const Options *o)
     bi_anim_set_frame(I, o->frame);
     if (!o->quiet && isatty(2))
         bi_anim_set_progress(I, anim_progress, NULL);
-    apply_defines(I, o);
+    if (interp_pcall(I, apply_defines, (void *)o) != 0) {
+        diag_print(stderr, &I->err);
+        return I->err.code;
+    }
     return 0;
 }
 
@@ -477,6 +492,8 @@ static int run_job(Options *o)
         diag_plain(stderr, "out of memory");
         return EXIT_RUNTIME;
     }
+    if (o->fail_alloc)
+        I->fail_at = I->alloc_count + o->fail_alloc;
     int rc = setup(I, o);
     if (rc) {
         interp_free(I);
@@ -498,6 +515,9 @@ static int run_job(Options *o)
     }
     if (o->report)
         cli_write_report(o, I, rc, interp_now() - t0);
+    if (o->fail_alloc && I->alloc_count < I->fail_at) /* the sweep's end (tests/cli/oom_sweep.sh) */
+        fprintf(stderr, "gfxlab: --fail-alloc: the run made %llu allocations\n",
+                (unsigned long long)(o->fail_alloc - (I->fail_at - I->alloc_count)));
     interp_free(I);
     return rc;
 }

@@ -31,6 +31,7 @@ typedef struct Options {
     bool list_builtins, markdown, repl, quiet, check_only, sandbox;
     const char *report;     /* --report FILE: a JSON summary of the run */
     long frame;             /* --frame N, -1 = all */
+    uint64_t fail_alloc;    /* --fail-alloc N: allocation N fails (testing), 0 = none */
 } Options;
 
 /* The program: parse argv, run, return the exit status. */

@@ -654,7 +654,7 @@ void interp_define(Interp *I, const char *name, Value v)
     /* the name must outlive the interpreter's globals: keep it in a source */
     Source *s = add_source(I, "<-D>", name, strlen(name));
     if (!s)
-        return;
+        interp_raise(I, 70, NULL, "out of memory");
     int g = rv_global(I, s->text);
     I->globals[g].value = v;
     I->globals[g].from_cli = true;

@@ -201,7 +201,8 @@ int interp_check(Interp *I, const char *name, const char *src, size_t len);
 /* Parse only: 0, 65 (error in I->err), or -1 if the input is incomplete. */
 int interp_check_complete(Interp *I, const char *src, size_t len);
 
-/* Define a global from -D name=value (value text parsed as a literal). */
+/* Define a global from -D name=value (value text parsed as a literal).
+ * Call inside interp_pcall: it raises "out of memory". */
 void interp_define(Interp *I, const char *name, Value v);
 
 /* {====== Errors ======} */

@@ -51,3 +51,32 @@ foreach(script ${GFX_SH_TESTS})
   add_test(NAME cli/${name} COMMAND sh ${script} $<TARGET_FILE:gfxlab> ${CMAKE_SOURCE_DIR}
            ${CMAKE_CURRENT_BINARY_DIR}/cli-out/${name})
 endforeach()
+
+# The allocation-failure sweep (oom/sweep.sh): allocation N of a run fails,
+# for N = 1, 2, ...; every run must end in a clean "out of memory" error (no
+# crash; no leak under LeakSanitizer). The focused scripts in oom/ get every
+# allocation up to 400 and sparser ones after; every example the first 32
+# and sparser ones to the end, except the heaviest, which run for minutes in
+# a sanitizer build: only their first 64 allocations. lab11 and lab12 are
+# left out: each of their runs decodes the 512x512 photo first (seconds in a
+# sanitizer build, times every allocation swept); oom/image.gfx and
+# oom/web.gfx load, filter and save images.
+file(GLOB GFX_OOM_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/oom/*.gfx)
+foreach(script ${GFX_OOM_SCRIPTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME oom/${name} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/oom/sweep.sh
+           $<TARGET_FILE:gfxlab> ${script} ${CMAKE_CURRENT_BINARY_DIR}/oom-out/${name} 400)
+endforeach()
+file(GLOB GFX_OOM_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.gfx)
+set(GFX_OOM_HEAVY lab10_enhance lab13_layers_filters lab14_effects_modes anim_tween
+    anim_greeting_card anim_screensaver)
+list(FILTER GFX_OOM_EXAMPLES EXCLUDE REGEX "/lab1[12]_[a-z_]*\\.gfx$")
+foreach(script ${GFX_OOM_EXAMPLES})
+  get_filename_component(name ${script} NAME_WE)
+  set(cap 0)
+  if(name IN_LIST GFX_OOM_HEAVY)
+    set(cap 64)
+  endif()
+  add_test(NAME oom/examples/${name} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/oom/sweep.sh
+           $<TARGET_FILE:gfxlab> ${script} ${CMAKE_CURRENT_BINARY_DIR}/oom-out/example-${name} 32 ${cap})
+endforeach()

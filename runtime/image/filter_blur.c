@@ -320,8 +320,8 @@ static void stage_exact(Stage *s, double sigma)
     if (r < 1)
         r = 1;
     double wd[BLUR_MAX_TAPS], sum = 0;
-    for (int k = -r; k <= r; k++)
-        sum += wd[k + r] = exp(-(double)k * k / (2 * sigma * sigma));
+    for (int k = -r; k <= r; k++) /* the centre is 1 even when 2 sigma^2 underflows to 0 */
+        sum += wd[k + r] = k == 0 ? 1 : exp(-(double)k * k / (2 * sigma * sigma));
     int total = 0;
     memset(s, 0, sizeof *s);
     for (int k = 0; k <= 2 * r; k++)

@@ -109,9 +109,11 @@ TxtFonts *txt_fonts_new(RsCtx *ctx, const char *font_dir)
         return NULL;
     }
     FT_Add_Default_Modules(f->lib);
-    if (!FT_Get_Module(f->lib, "truetype") || !FT_Get_Module(f->lib, "smooth")) {
-        /* FT_Add_Default_Modules reports nothing: a missing driver here means
-         * an allocation failed (or a FreeType built without them) */
+    if (f->oom || !FT_Get_Module(f->lib, "truetype") || !FT_Get_Module(f->lib, "smooth")) {
+        /* FT_Add_Default_Modules reports nothing: an allocation that failed
+         * meanwhile lost some module (say sfnt, which truetype needs to read
+         * a face), and a missing driver means the same (or a FreeType built
+         * without them) */
         rs_fail(ctx, f->oom ? "out of memory" : "FreeType lacks its TrueType or smooth module");
         txt_fonts_free(ctx, f);
         return NULL;
