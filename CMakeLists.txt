@@ -16,9 +16,11 @@ option(GFX_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 add_compile_options(-ffp-contract=off -fno-fast-math)
 add_compile_definitions(_POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
 if(GFX_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+  # float-cast-overflow: a double out of an integer's range converted to it
+  # (gcc leaves it out of "undefined"; clang includes it)
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)
 endif()
 
 if(GFX_FUZZ)

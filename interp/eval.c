@@ -148,12 +148,16 @@ static Value num_binop(Interp *I, const Ast *n, int op, double a, double b)
     }
 }
 
-static Value concat(Interp *I, Value a, Value b)
+static Value concat(Interp *I, const Ast *n, Value a, Value b)
 {
+    const Ast *call = I->cur_call;
+    I->cur_call = n; /* a limit reached while joining points at the '+' */
     StrBuf *sb = interp_scratch(I);
     val_format(I, sb, a, false);
     val_format(I, sb, b, false);
-    return val_str(I, sb->s ? sb->s : "", sb->len);
+    Value s = val_str(I, sb->s ? sb->s : "", sb->len);
+    I->cur_call = call;
+    return s;
 }
 
 /* Element-wise tuple arithmetic: t op u (both tuples) or t op scalar. */
@@ -180,9 +184,13 @@ static Value tuple_arith(Interp *I, const Ast *n, int op, Value a, Value b)
     return out;
 }
 
-static Value list_concat(Interp *I, Value a, Value b)
+static Value list_concat(Interp *I, const Ast *n, Value a, Value b)
 {
     ObjList *x = AS_LIST(a), *y = AS_LIST(b);
+    if (x->len + y->len > I->lim.max_list)
+        interp_limit(I, "list_length", I->lim.max_list, n,
+                     "list length limit of %d items reached (raise it with --max-list)",
+                     I->lim.max_list);
     Value out = val_list(I, x->len + y->len);
     ObjList *o = AS_LIST(out);
     if (x->len)
@@ -265,9 +273,9 @@ static Value binop_slow(Interp *I, const Ast *n, int op, Value a, Value b)
     if (op == OP_NE)
         return val_bool(!val_equal(I, a, b));
     if (op == '+' && (val_is(a, OBJ_STR) || val_is(b, OBJ_STR)))
-        return concat(I, a, b);
+        return concat(I, n, a, b);
     if (op == '+' && val_is(a, OBJ_LIST) && val_is(b, OBJ_LIST))
-        return list_concat(I, a, b);
+        return list_concat(I, n, a, b);
     if (op == '*' && val_is(a, OBJ_XFORM))
         return xform_mul(I, n, a, b);
     if ((op == '+' || op == '-' || op == '*' || op == '/') &&
@@ -640,8 +648,9 @@ static Value call_fn(Interp *I, ObjFn *fn, const Ast *call, size_t argbase, int 
 {
     const Ast *decl = fn->decl;
     if (I->depth >= I->lim.max_depth)
-        rt_error(I, call, "stack overflow: more than %d nested calls (raise it with --max-depth)",
-                 I->lim.max_depth);
+        interp_limit(I, "depth", I->lim.max_depth, call,
+                     "stack overflow: more than %d nested calls (raise it with --max-depth)",
+                     I->lim.max_depth);
     interp_gc_maybe(I);
     size_t base = I->sp;
     interp_reserve(I, (size_t)decl->nslots);

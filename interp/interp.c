@@ -38,7 +38,8 @@ void *interp_alloc(Interp *I, void *p, size_t osize, size_t nsize)
 _Noreturn static void out_of_memory(Interp *I, size_t n)
 {
     if (I->mem_used + n > I->lim.max_memory)
-        interp_raise(I, 70, NULL, "out of memory: the script needs more than the %zu MiB limit "
+        interp_limit(I, "memory", (double)I->lim.max_memory, NULL,
+                     "out of memory: the script needs more than the %zu MiB limit "
                      "(raise it with --max-memory)", I->lim.max_memory >> 20);
     interp_raise(I, 70, NULL, "out of memory");
 }
@@ -86,7 +87,7 @@ static int rs_tick_hook(void *ud, uint64_t work)
 {
     Interp *I = ud;
     I->steps += work / 64;
-    if (I->steps >= I->lim.max_steps)
+    if (I->steps > I->lim.max_steps)
         return 1;
     return I->deadline > 0 && interp_now() > I->deadline;
 }
@@ -372,7 +373,7 @@ double interp_now(void)
 void interp_steps(Interp *I, uint64_t n)
 {
     I->steps += n;
-    if (I->steps >= I->lim.max_steps)
+    if (I->steps > I->lim.max_steps) /* --max-steps N allows N steps */
         interp_limit(I, "steps", (double)I->lim.max_steps, NULL,
                      "step limit of %llu reached (raise it with --max-steps)",
                      (unsigned long long)I->lim.max_steps);
@@ -381,7 +382,7 @@ void interp_steps(Interp *I, uint64_t n)
                      "time limit of %g seconds reached (raise it with --max-time)",
                      I->lim.max_seconds);
     uint64_t next = I->steps + 65536;
-    I->next_check = next < I->lim.max_steps ? next : I->lim.max_steps;
+    I->next_check = next <= I->lim.max_steps ? next : I->lim.max_steps + 1;
 }
 
 /* {====== Life cycle ======} */
@@ -406,7 +407,7 @@ static void set_limits(Interp *I, const Limits *lim)
     if (l.max_list <= 0 || l.max_list > GFX_MAX_LIST)
         l.max_list = GFX_MAX_LIST;
     I->lim = l;
-    I->next_check = 65536 < l.max_steps ? 65536 : l.max_steps;
+    I->next_check = 65536 <= l.max_steps ? 65536 : l.max_steps + 1;
 }
 
 static void identity(double *m, int n)
@@ -509,7 +510,7 @@ void interp_free(Interp *I)
 void interp_new_budget(Interp *I)
 {
     I->steps = 0;
-    I->next_check = 65536 < I->lim.max_steps ? 65536 : I->lim.max_steps;
+    I->next_check = 65536 <= I->lim.max_steps ? 65536 : I->lim.max_steps + 1;
     if (I->lim.max_seconds > 0)
         I->deadline = interp_now() + I->lim.max_seconds;
     I->rs.stopped = 0;

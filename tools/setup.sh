@@ -40,6 +40,15 @@ need_pkgs \
     libedit-dev /usr/include/editline/readline.h \
     fonts-dejavu-core /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
 
+# A clang build (CC=clang: CI's second sanitizer build and the gcc-vs-clang
+# output check) needs clang and its sanitizer runtimes.
+case ${CC:-} in
+    *clang*)
+        rt=$(ls /usr/lib/llvm-14/lib/clang/*/lib/linux/libclang_rt.asan-x86_64.a 2>/dev/null | head -n 1)
+        need_pkgs clang clang \
+            libclang-rt-14-dev "${rt:-/usr/lib/llvm-14/lib/clang/libclang_rt.asan-x86_64.a}" ;;
+esac
+
 JOBS=$(nproc 2>/dev/null || echo 2)
 cmake -S "$GFX_ROOT" -B "$GFX_BUILD" -DCMAKE_BUILD_TYPE=${GFX_BUILD_TYPE:-RelWithDebInfo} \
     ${GFX_CMAKE_FLAGS:-} >/dev/null
