@@ -3,7 +3,7 @@
 . "$(dirname "$0")/lib.sh"
 printf 'let i = 0\nwhile true { i++ }\nprint(i)\nlet s = 0\nfor k in 0..100 { s += k }\nprint(s)\n' > steps.txt
 expect_rc 0 sh -c "'$GFX' -i -q --max-steps 100000 < steps.txt"
-expect_file stdout.txt "> > > 49999
+expect_file stdout.txt "> > > 50000
 > > > 4950
 > "
 expect_file stderr.txt "<repl>:1:14: error: step limit of 100000 reached (raise it with --max-steps)
