@@ -13,6 +13,7 @@
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -423,6 +424,7 @@ static int run_file(Interp *I, const Options *o)
 
 typedef struct Job {
     Options *o;
+    size_t stack;           /* bytes of C stack the job runs on */
     int rc;
 } Job;
 
@@ -482,7 +484,7 @@ static int check_only(Interp *I, const Options *o)
     return rc;
 }
 
-static int run_job(Options *o)
+static int run_job(Options *o, size_t stack)
 {
     double t0 = interp_now();
     if (o->sandbox && o->lim.max_seconds <= 0)
@@ -492,6 +494,11 @@ static int run_job(Options *o)
         diag_plain(stderr, "out of memory");
         return EXIT_RUNTIME;
     }
+    /* calls stop with an error while 8 MiB of the stack are left for the
+     * deepest builtin (codecs, FreeType) rather than overflow it */
+    char base;
+    I->stack_base = (uintptr_t)&base;
+    I->stack_room = stack > ((size_t)16 << 20) ? stack - ((size_t)8 << 20) : stack / 2;
     if (o->fail_alloc)
         I->fail_at = I->alloc_count + o->fail_alloc;
     int rc = setup(I, o);
@@ -525,7 +532,7 @@ static int run_job(Options *o)
 static void *job_thread(void *ud)
 {
     Job *j = ud;
-    j->rc = run_job(j->o);
+    j->rc = run_job(j->o, j->stack);
     return NULL;
 }
 
@@ -549,7 +556,7 @@ int gfx_main(int argc, char **argv)
      * depth limit (the memory is reserved, and used only if needed). */
     int depth = o.lim.max_depth ? o.lim.max_depth : GFX_DEFAULT_DEPTH;
     size_t stack = ((size_t)64 << 20) + (size_t)depth * 16384;
-    Job job = {&o, 0};
+    Job job = {&o, stack, 0};
     pthread_attr_t attr;
     pthread_t th;
     if (pthread_attr_init(&attr) == 0 && pthread_attr_setstacksize(&attr, stack) == 0 &&
@@ -558,5 +565,7 @@ int gfx_main(int argc, char **argv)
         pthread_attr_destroy(&attr);
         return job.rc;
     }
-    return run_job(&o);
+    struct rlimit rl; /* no thread: the main thread's stack */
+    bool known = getrlimit(RLIMIT_STACK, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY;
+    return run_job(&o, known ? (size_t)rl.rlim_cur : ((size_t)8 << 20));
 }

@@ -135,6 +135,8 @@ struct Interp {
     uint64_t next_check;   /* steps value at which limits are checked next */
     int depth;
     double deadline;       /* monotonic seconds, 0 = none */
+    uintptr_t stack_base;  /* address near the base of the C stack the script runs on */
+    size_t stack_room;     /* bytes of it calls may use (0: unknown, not checked) */
     /* errors */
     ErrJmp *jmp;
     ErrorInfo err;
