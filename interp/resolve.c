@@ -60,12 +60,7 @@ static void rv_tick(Rv *r)
 
 static uint32_t name_hash(const char *s)
 {
-    uint32_t h = 2166136261u;
-    for (; *s; s++) {
-        h ^= (uint8_t)*s;
-        h *= 16777619u;
-    }
-    return h;
+    return val_hash(s, strlen(s));
 }
 
 /* {====== Globals ======}

@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static uint32_t str_hash(const char *s, size_t n)
+uint32_t val_hash(const char *s, size_t n)
 {
     uint32_t h = 2166136261u;
     for (size_t i = 0; i < n; i++) {
@@ -52,7 +52,7 @@ Value val_str(Interp *I, const char *s, size_t len)
     o->len = len;
     memcpy(o->chars, s, len);
     o->chars[len] = 0;
-    o->hash = str_hash(s, len);
+    o->hash = val_hash(s, len);
     return val_obj(&o->obj);
 }
 

@@ -196,6 +196,9 @@ void val_walk_abort(Interp *I);
 /* Free the walks' stack (interp_free). */
 void val_walk_free(Interp *I);
 
+/* FNV-1a hash of n bytes (strings, and names in the interpreter's tables). */
+uint32_t val_hash(const char *s, size_t n);
+
 /* Byte order of two strings (a prefix comes first): <0, 0 or >0. */
 int val_str_compare(const ObjStr *a, const ObjStr *b);
 
