@@ -496,8 +496,7 @@ static int run_job(Options *o, size_t stack)
     }
     /* calls stop with an error while 8 MiB of the stack are left for the
      * deepest builtin (codecs, FreeType) rather than overflow it */
-    char base;
-    I->stack_base = (uintptr_t)&base;
+    I->stack_base = interp_stack_here();
     I->stack_room = stack > ((size_t)16 << 20) ? stack - ((size_t)8 << 20) : stack / 2;
     if (o->fail_alloc)
         I->fail_at = I->alloc_count + o->fail_alloc;

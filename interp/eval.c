@@ -651,8 +651,10 @@ static Value call_fn(Interp *I, ObjFn *fn, const Ast *call, size_t argbase, int 
         interp_limit(I, "depth", I->lim.max_depth, call,
                      "stack overflow: more than %d nested calls (raise it with --max-depth)",
                      I->lim.max_depth);
-    char here; /* each call nests C frames too: deep expressions around calls fill it sooner */
-    if (I->stack_room && I->stack_base - (uintptr_t)&here > I->stack_room)
+    /* each call nests C frames too: deep expressions around calls fill the C stack sooner */
+    uintptr_t here = interp_stack_here();
+    size_t used = here < I->stack_base ? I->stack_base - here : here - I->stack_base;
+    if (I->stack_room && used > I->stack_room)
         interp_limit(I, "depth", I->lim.max_depth, call,
                      "stack overflow: %d nested calls fill the interpreter's stack (calls inside "
                      "deeply nested expressions take more of it)", I->depth);

@@ -268,6 +268,15 @@ StrBuf *interp_scratch(Interp *I);
 /* Count n steps; raise when a step or time limit is reached. */
 void interp_steps(Interp *I, uint64_t n);
 
+/* Where the C stack is now (the frame of the caller): comparing it with
+ * I->stack_base tells how much stack the calls above use. The frame address,
+ * not a local's, since AddressSanitizer may move locals off the stack. */
+#if defined(__GNUC__)
+#define interp_stack_here() ((uintptr_t)__builtin_frame_address(0))
+#else
+#define interp_stack_here() ((uintptr_t)&(char){0})
+#endif
+
 /* Count n steps, checking the limits only every so often (cheap). */
 static inline void interp_tick(Interp *I, uint64_t n)
 {
