@@ -38,7 +38,9 @@ need_pkgs \
     libgif-dev /usr/include/gif_lib.h  libjpeg-dev /usr/include/jpeglib.h \
     libfreetype-dev /usr/include/freetype2/ft2build.h \
     libedit-dev /usr/include/editline/readline.h \
-    fonts-dejavu-core /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
+    fonts-dejavu-core /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf \
+    hershey-fonts-data /usr/share/hershey-fonts/rowmant.jhf \
+    g++ g++  bubblewrap bwrap
 
 # A clang build (CC=clang: CI's second sanitizer build and the gcc-vs-clang
 # output check) needs clang and its sanitizer runtimes.
