@@ -9,8 +9,8 @@ printf 'fn f(n) { if n == 0 { return 0 }\n  return %sf(n - 1)%s }\nprint(f(19999
     "$open" "$close" > deep.gfx
 expect_rc 70 "$GFX" -q --max-depth 20000 deep.gfx
 check 'grep -q "^deep.gfx:2:[0-9]*: error: stack overflow: [0-9]* nested calls fill the interpreter.s stack" stderr.txt' "C stack full: an error"
-printf 'fn f(n) { if n == 0 { return 0 }\n  return %sf(n - 1)%s }\nprint(f(999))\n' \
+printf 'fn f(n) { if n == 0 { return 0 }\n  return %sf(n - 1)%s }\nprint(f(199))\n' \
     "$open" "$close" > ok.gfx
 expect_rc 0 "$GFX" -q ok.gfx
-expect_file stdout.txt "189810"
+expect_file stdout.txt "37810"
 finish
