@@ -28,17 +28,17 @@ void val_check_string(Interp *I, size_t len)
     if (len <= max)
         return;
     if (max % ((size_t)1 << 20) == 0)
-        interp_limit(I, "string_length", (double)max, NULL,
+        interp_limit(I, RS_LIMIT_STRING, NULL,
                      "string length limit of %zu MiB reached (raise it with --max-string)",
                      max >> 20);
-    interp_limit(I, "string_length", (double)max, NULL,
+    interp_limit(I, RS_LIMIT_STRING, NULL,
                  "string length limit of %zu bytes reached (raise it with --max-string)", max);
 }
 
 void val_check_list(Interp *I, size_t len)
 {
     if (len > (size_t)I->lim.max_list)
-        interp_limit(I, "list_length", I->lim.max_list, NULL,
+        interp_limit(I, RS_LIMIT_LIST, NULL,
                      "list length limit of %d items reached (raise it with --max-list)",
                      I->lim.max_list);
 }

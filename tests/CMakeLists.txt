@@ -52,6 +52,16 @@ foreach(script ${GFX_SH_TESTS})
            ${CMAKE_CURRENT_BINARY_DIR}/cli-out/${name})
 endforeach()
 
+# Hostile files loaded through the builtins (tests/malformed): the small ones
+# are committed, the big ones written at test time by gen_malformed.
+add_executable(gen_malformed ${CMAKE_CURRENT_SOURCE_DIR}/malformed/gen_malformed.c)
+target_compile_options(gen_malformed PRIVATE ${GFX_WARN})
+target_link_libraries(gen_malformed PRIVATE GIF::GIF JPEG::JPEG ZLIB::ZLIB)
+add_test(NAME malformed/files
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/malformed/malformed.sh $<TARGET_FILE:gfxlab>
+                 $<TARGET_FILE:gen_malformed> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/malformed-out)
+
 # The allocation-failure sweep (oom/sweep.sh): allocation N of a run fails,
 # for N = 1, 2, ...; every run must end in a clean "out of memory" error (no
 # crash; no leak under LeakSanitizer). The focused scripts in oom/ get every

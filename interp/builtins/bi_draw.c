@@ -2,8 +2,10 @@
  * arguments, the course's raster algorithms by name, and a few shapes
  * beyond BGI (polygon, star). The semantics live in runtime/bgi/bgi*.c; this
  * file converts values and raises errors. */
+#include "builtins/anim/bi_anim.h"
 #include "bi_image.h"
 #include "builtins.h"
+#include "diag.h"
 #include "raster2d/d2.h"
 #include "eval.h"
 
@@ -13,13 +15,22 @@
 /* {====== Conversions ======} */
 
 /* The BGI state with the current 2D transform copied in. */
-static BgiState *bgs(Interp *I)
+static BgiState *bgs_raw(Interp *I)
 {
     BgiState *st = &I->gs.bgi;
     const double *m = I->gs.xf;
     st->m[0] = m[0], st->m[1] = m[3], st->m[2] = m[1];
     st->m[3] = m[4], st->m[4] = m[2], st->m[5] = m[5];
     return st;
+}
+
+/* The same for a call that draws: a 3D transform in effect is an error
+ * (it has no meaning on the 2D screen). Calls that only read pixels or move
+ * the current position use bgs_raw. */
+static BgiState *bgs(Interp *I)
+{
+    bi_need_2d(I);
+    return bgs_raw(I);
 }
 
 static void check(Interp *I, int rc)
@@ -105,7 +116,7 @@ static Value bi_initgraph(Interp *I, BiArgs *a)
         I->doc_w = 640;
         I->doc_h = 480;
     }
-    bgi_initgraph(bgs(I), interp_doc(I));
+    bgi_initgraph(bgs_raw(I), interp_doc(I));
     return val_nil();
 }
 
@@ -120,7 +131,7 @@ static Value bi_initwindow(Interp *I, BiArgs *a)
     I->doc_w = w;
     I->doc_h = h;
     bgi_state_init(&I->gs.bgi, w, h);
-    bgi_initgraph(bgs(I), interp_doc(I));
+    bgi_initgraph(bgs_raw(I), interp_doc(I));
     return val_num(0);
 }
 
@@ -131,11 +142,40 @@ static Value bi_nothing(Interp *I, BiArgs *a)
     return val_nil();
 }
 
-static Value bi_zero(Interp *I, BiArgs *a)
+/* getch() and kbhit() do not wait (nothing can be typed into a script):
+ * getch() is Esc at once, and kbhit() is 0 for its first 100 calls, then 1,
+ * so the C loops `while (!kbhit()) { ... }` and `if (getch() == 27) break`
+ * end (the same as the C API in bgi/). */
+static Value bi_getch(Interp *I, BiArgs *a)
 {
     (void)I;
     (void)a;
-    return val_num(0);
+    return val_num(27);
+}
+
+/* delay() waits for nothing: a script makes pictures, not a live screen.
+ * Outside a timeline the C animation loop (draw, delay, clear) would make
+ * one still picture without a word, so the first such call says how to
+ * animate. */
+static Value bi_delay(Interp *I, BiArgs *a)
+{
+    (void)a;
+    if (!I->delay_warned && !(I->anim && I->anim->running) && I->cur_call) {
+        I->delay_warned = true;
+        diag_warning(stderr, I->cur_src, I->cur_call->loc,
+                     "delay() waits for nothing: a script draws one picture, and a loop of "
+                     "drawing and delay() shows only its end; for an animation write "
+                     "frames(n) { ... } (frame counts the frames, t runs from 0 to 1)");
+    }
+    return val_nil();
+}
+
+static Value bi_kbhit(Interp *I, BiArgs *a)
+{
+    (void)a;
+    if (I->kbhits <= 100)
+        I->kbhits++;
+    return val_num(I->kbhits > 100);
 }
 
 static Value bi_graphresult(Interp *I, BiArgs *a)
@@ -152,28 +192,28 @@ static Value bi_grapherrormsg(Interp *I, BiArgs *a)
 static Value bi_graphdefaults(Interp *I, BiArgs *a)
 {
     (void)a;
-    bgi_graphdefaults(bgs(I), interp_doc(I));
+    bgi_graphdefaults(bgs_raw(I), interp_doc(I));
     return val_nil();
 }
 
 static Value bi_cleardevice(Interp *I, BiArgs *a)
 {
     (void)a;
-    bgi_cleardevice(bgs(I), interp_doc(I));
+    bgi_cleardevice(bgs_raw(I), interp_doc(I));
     return val_nil();
 }
 
 static Value bi_clearviewport(Interp *I, BiArgs *a)
 {
     (void)a;
-    bgi_clearviewport(bgs(I), interp_doc(I));
+    bgi_clearviewport(bgs_raw(I), interp_doc(I));
     return val_nil();
 }
 
 static Value bi_setviewport(Interp *I, BiArgs *a)
 {
     ImgDoc *d = interp_doc(I);
-    check(I, bgi_setviewport(&I->rs, bgs(I), d, INT(0), INT(1), INT(2), INT(3), INT(4)));
+    check(I, bgi_setviewport(&I->rs, bgs_raw(I), d, INT(0), INT(1), INT(2), INT(3), INT(4)));
     return val_nil();
 }
 
@@ -191,13 +231,13 @@ static Value bi_getviewsettings(Interp *I, BiArgs *a)
 
 static Value bi_moveto(Interp *I, BiArgs *a)
 {
-    bgi_moveto(bgs(I), INT(0), INT(1));
+    bgi_moveto(bgs_raw(I), INT(0), INT(1));
     return val_nil();
 }
 
 static Value bi_moverel(Interp *I, BiArgs *a)
 {
-    bgi_moverel(bgs(I), INT(0), INT(1));
+    bgi_moverel(bgs_raw(I), INT(0), INT(1));
     return val_nil();
 }
 
@@ -422,14 +462,15 @@ static Value bi_getpalettesize(Interp *I, BiArgs *a)
 /* color(c) / fill(c): the state calls of the design (and with-items). */
 static Value bi_color_set(Interp *I, BiArgs *a)
 {
-    bgi_setcolor(&I->gs.bgi, col(a, 0));
+    bgi_setcolor(&I->gs.bgi, bi_to_bgi(bi_color_arg(I, a, 0)));
     return val_nil();
 }
 
 static Value bi_fill_set(Interp *I, BiArgs *a)
 {
-    check(I, bgi_setfillstyle(&I->rs, &I->gs.bgi, BGI_SOLID_FILL, col(a, 0)));
-    I->gs.solid_fill = bi_color(a, 0);
+    Color c = bi_color_arg(I, a, 0);
+    check(I, bgi_setfillstyle(&I->rs, &I->gs.bgi, BGI_SOLID_FILL, bi_to_bgi(c)));
+    I->gs.solid_fill = c;
     I->gs.solid_fill_set = true;
     return val_nil();
 }
@@ -462,7 +503,7 @@ static Value bi_putpixel(Interp *I, BiArgs *a)
 static Value bi_getpixel(Interp *I, BiArgs *a)
 {
     ImgDoc *d = interp_doc(I);
-    BgiState *st = bgs(I);
+    BgiState *st = bgs_raw(I);
     double dx, dy;
     bgi_to_device(st, INT(0), INT(1), &dx, &dy);
     dx += st->vp_left;
@@ -527,6 +568,10 @@ static Value bi_arc(Interp *I, BiArgs *a)
 
 static Value bi_ellipse(Interp *I, BiArgs *a)
 {
+    if (!a->given[4] || !a->given[5])
+        bi_error(I, "BGI's ellipse is ellipse(x, y, start, end, rx, ry), an arc from start to "
+                    "end degrees; p5's ellipse(x, y, w, h) is ellipse(x, y, 0, 360, w / 2, h / 2) "
+                    "here, or fillellipse(x, y, w / 2, h / 2) filled");
     check(I, bgi_ellipse(&I->rs, bgs(I), interp_doc(I), INT(0), INT(1), INT(2), INT(3),
                          radius(I, a, 4), radius(I, a, 5)));
     return val_nil();
@@ -861,7 +906,7 @@ static Value bi_outtext(Interp *I, BiArgs *a)
 
 static Value bi_getimage(Interp *I, BiArgs *a)
 {
-    BgiImage *im = bgi_getimage(&I->rs, bgs(I), interp_doc(I), INT(0), INT(1), INT(2), INT(3));
+    BgiImage *im = bgi_getimage(&I->rs, bgs_raw(I), interp_doc(I), INT(0), INT(1), INT(2), INT(3));
     if (!im)
         interp_rs_fail(I, RS_ERR);
     return bi_image_value(I, im);
@@ -895,9 +940,11 @@ const Builtin bi_draw_table[] = {
     {"grapherrormsg", bi_grapherrormsg, "code:int", "The message for a BGI error code."},
     {"graphdefaults", bi_graphdefaults, "", "Reset colour, fill, line, text, viewport and palette to BGI defaults."},
     {"getmaxcolor", bi_getmaxcolor, "", "The largest colour number (15)."},
-    {"delay", bi_nothing, "ms:num?", "Accepted for compatibility; does nothing (frames control timing)."},
-    {"getch", bi_zero, "", "Accepted for compatibility; returns 0 at once."},
-    {"kbhit", bi_zero, "", "Accepted for compatibility; returns 0."},
+    {"delay", bi_delay, "ms:num?",
+     "Waits for nothing (timelines control timing); outside frames(n) { } it warns once that a "
+     "drawing loop with delay() is not an animation."},
+    {"getch", bi_getch, "", "Returns 27 (Esc) at once: nothing can be typed into a script."},
+    {"kbhit", bi_kbhit, "", "0 for its first 100 calls, then 1, so `while (!kbhit()) { ... }` ends."},
     {"cleardevice", bi_cleardevice, "", "Clear the whole screen to the background colour; CP to (0, 0)."},
     {"clearviewport", bi_clearviewport, "", "Clear the viewport to the background colour; CP to (0, 0)."},
     {"setviewport", bi_setviewport, "left:int, top:int, right:int, bottom:int, clip:int=1",
@@ -928,8 +975,13 @@ const Builtin bi_draw_table[] = {
     {"getpalette", bi_getpalette, "", "The palette as {size, colors} (EGA numbers, -1 for RGB entries)."},
     {"getdefaultpalette", bi_getdefaultpalette, "", "The default palette as {size, colors}."},
     {"getpalettesize", bi_getpalettesize, "", "The number of palette entries (16)."},
-    {"color", bi_color_set, "c:color", "Set the drawing colour (as a with-item, only inside the block)."},
-    {"fill", bi_fill_set, "c:color", "Set a solid fill colour for shapes and 3D solids."},
+    {"color", bi_color_set, "c:color|num, g:num?, b:num?, a:num?",
+     "Set the drawing colour: color(RED), color(255, 128, 0) (as a with-item, only inside the "
+     "block)."},
+    {"fill", bi_fill_set, "c:color|num, g:num?, b:num?, a:num?",
+     "Set a solid fill colour for the filled shapes (bar, fillellipse, fillpoly, polygon(fill: "
+     "true), ...) and 3D solids: fill(RED), fill(255, 0, 0) as in p5.js. Outlines (circle, "
+     "rectangle) stay outlines."},
     {"antialias", bi_antialias, "on:bool", "Anti-aliased lines, polygons and curves (off: exact BGI pixels)."},
     {"linewidth", bi_linewidth, "thickness:int", "Line thickness in pixels (keeps the line style)."},
     {"putpixel", bi_putpixel, "x:int, y:int, color:color?", "Set one pixel (default: the drawing colour)."},
@@ -945,10 +997,12 @@ const Builtin bi_draw_table[] = {
     {"circle", bi_circle, "x:int, y:int, r:int", "A circle outline (thickness, not style)."},
     {"arc", bi_arc, "x:int, y:int, start:int, end:int, r:int",
      "A circular arc, degrees counter-clockwise from 3 o'clock."},
-    {"ellipse", bi_ellipse, "x:int, y:int, start:int, end:int, rx:int, ry:int", "An elliptical arc."},
+    {"ellipse", bi_ellipse, "x:int, y:int, start:int, end:int, rx:int?, ry:int?",
+     "An elliptical arc from start to end degrees, counter-clockwise from 3 o'clock (BGI's six "
+     "arguments; ellipse(x, y, 0, 360, rx, ry) is the whole ellipse)."},
     {"fillellipse", bi_fillellipse, "x:int, y:int, rx:int, ry:int", "A filled, outlined ellipse."},
-    {"pieslice", bi_pieslice, "x:int, y:int, start:int, end:int, r:int", "A filled, outlined circular sector."},
-    {"sector", bi_sector, "x:int, y:int, start:int, end:int, rx:int, ry:int", "A filled, outlined elliptical sector."},
+    {"pieslice", bi_pieslice, "x:int, y:int, start:int, end:int, r:int", "A filled, outlined circular sector, start to end degrees counter-clockwise from 3 o'clock."},
+    {"sector", bi_sector, "x:int, y:int, start:int, end:int, rx:int, ry:int", "A filled, outlined elliptical sector, degrees counter-clockwise from 3 o'clock."},
     {"drawpoly", bi_drawpoly, "n:int|list, points:list?",
      "drawpoly(n, [x1, y1, ...]) as in C (not closed), or drawpoly(points)."},
     {"fillpoly", bi_fillpoly, "n:int|list, points:list?", "A filled polygon, closed automatically, outlined."},
@@ -980,7 +1034,8 @@ const Builtin bi_draw_table[] = {
     {"sutherland_hodgman", bi_sutherland_hodgman, "points:list, xmin:num, ymin:num, xmax:num, ymax:num",
      "Clip a polygon to a window (Sutherland-Hodgman): the clipped points."},
     {"settextstyle", bi_settextstyle, "font:int, direction:int, charsize:int",
-     "Font (DEFAULT_FONT 8x8, TRIPLEX_FONT ...), HORIZ_DIR or VERT_DIR, size 1..10 (0: user size)."},
+     "Font (DEFAULT_FONT 8x8, TRIPLEX_FONT ...), HORIZ_DIR or VERT_DIR (turned 90 degrees "
+     "counter-clockwise, reading upwards), size 1..10 (0: user size)."},
     {"settextjustify", bi_settextjustify, "horiz:int, vert:int", "Text justification around the point."},
     {"setusercharsize", bi_setusercharsize, "mx:int, dx:int, my:int, dy:int", "Character size mx/dx by my/dy (charsize 0)."},
     {"gettextsettings", bi_gettextsettings, "", "The text settings {font, direction, charsize, horiz, vert}."},

@@ -405,6 +405,49 @@ static Value bi_rows(Interp *I, BiArgs *a)
     return out;
 }
 
+/* {====== Transforms in effect ======} */
+
+bool bi_makes_xform(const Builtin *b)
+{
+    static const char *const makers[] = {"translate", "scale", "rotate", "rotate_x", "rotate_y",
+                                         "rotate_z", "reflect", "shear", "shear3", "matrix",
+                                         "along", NULL};
+    for (int i = 0; makers[i]; i++)
+        if (strcmp(b->name, makers[i]) == 0)
+            return true;
+    return false;
+}
+
+/* "rotate_y(...) (line 3)": what set the transform, for messages. */
+static void xform_source(const Ast *at, char *buf, size_t cap)
+{
+    const Ast *callee = at && at->kind == AST_CALL ? at->a : NULL;
+    if (callee && callee->kind == AST_IDENT)
+        snprintf(buf, cap, "%s(...) (line %d)", callee->str, at->loc.first_line);
+    else if (at && at->kind == AST_IDENT)
+        snprintf(buf, cap, "'%s' (line %d)", at->str, at->loc.first_line);
+    else if (at)
+        snprintf(buf, cap, "of line %d", at->loc.first_line);
+    else
+        snprintf(buf, cap, "in effect");
+}
+
+void bi_mixed_dims(Interp *I, bool solid)
+{
+    char src[160];
+    if (solid) {
+        xform_source(I->gs.xf2_at, src, sizeof src);
+        bi_error(I, "the 2D transform %s does not apply to 3D: solids take 3D transforms "
+                    "(rotate_z(deg) turns about z, translate(x, y, z), scale(sx, sy, sz)); end "
+                    "the 2D transform first (a with block, or push() and pop())", src);
+    }
+    xform_source(I->gs.xf3_at, src, sizeof src);
+    bi_error(I, "the 3D transform %s does not apply to 2D drawing, which takes 2D transforms "
+                "(rotate(deg), translate(x, y), scale(sx, sy)); draw in 3D with solids and "
+                "line3d(), or end the 3D transform first (a with block, or push() and pop())",
+             src);
+}
+
 const Builtin bi_xform_table[] = {
     {"translate", bi_translate, "x:num|point|point3, y:num?, z:num?",
      "Translation by (x, y) in 2D, or (x, y, z) in 3D."},
@@ -412,11 +455,14 @@ const Builtin bi_xform_table[] = {
      "Scale: scale(k) uniformly (2D and 3D), scale(sx, sy) in 2D, scale(sx, sy, sz) in 3D; "
      "around: the fixed point."},
     {"rotate", bi_rotate, "deg:num, around:point|point3?, axis:point3?",
-     "2D rotation by deg about the origin or around: a pivot (clockwise on the y-down screen); "
-     "with axis: a 3D rotation about that axis."},
-    {"rotate_x", bi_rotate_x, "deg:num, around:point3?", "3D rotation about the x axis."},
-    {"rotate_y", bi_rotate_y, "deg:num, around:point3?", "3D rotation about the y axis."},
-    {"rotate_z", bi_rotate_z, "deg:num, around:point3?", "3D rotation about the z axis."},
+     "2D rotation by deg about the origin or around: a pivot (clockwise on the y-down screen: +x "
+     "turns towards +y); with axis: a 3D rotation about that axis (right-hand rule)."},
+    {"rotate_x", bi_rotate_x, "deg:num, around:point3?", "3D rotation about the x axis: counter-clockwise seen from +x (right-hand rule; +y turns "
+     "towards +z)."},
+    {"rotate_y", bi_rotate_y, "deg:num, around:point3?", "3D rotation about the y axis: counter-clockwise seen from +y (right-hand rule; +z turns "
+     "towards +x)."},
+    {"rotate_z", bi_rotate_z, "deg:num, around:point3?", "3D rotation about the z axis: counter-clockwise seen from +z (right-hand rule; +x turns "
+     "towards +y)."},
     {"reflect", bi_reflect, "a:str|point?, b:point?, axis:str?, plane:str?",
      "Reflection about an axis (\"x\", \"y\", \"origin\", \"y=x\", \"y=-x\"), the line "
      "through two points, or (3D) a plane \"xy\", \"yz\", \"zx\"."},
