@@ -4,10 +4,16 @@
 #include <stdarg.h>
 #include <string.h>
 
-/* Find line `line` (1-based) of text; returns its start and length. */
-static const char *find_line(const char *text, size_t len, int line, size_t *n)
+/* Find line `line` (1-based) of a source; returns its start and length. */
+static const char *find_line(const Source *src, int line, size_t *n)
 {
-    const char *p = text, *end = text + len;
+    const char *p = src->text, *end = src->text + src->len;
+    if (src->line_start) {
+        if (line < 1 || line > src->nlines)
+            return NULL;
+        p += src->line_start[line - 1];
+        line = 1;
+    }
     for (int l = 1; l < line && p < end; l++) {
         const char *nl = memchr(p, '\n', (size_t)(end - p));
         if (!nl)
@@ -28,7 +34,7 @@ static const char *find_line(const char *text, size_t len, int line, size_t *n)
 static void print_excerpt(FILE *f, const Source *src, SrcLoc loc)
 {
     size_t n;
-    const char *line = find_line(src->text, src->len, loc.first_line, &n);
+    const char *line = find_line(src, loc.first_line, &n);
     if (!line)
         return;
     int first = loc.first_column < 1 ? 1 : loc.first_column;

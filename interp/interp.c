@@ -8,6 +8,7 @@
 #include "resolve.h"
 #include "xmath.h"
 
+#include <limits.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -537,6 +538,7 @@ void interp_free(Interp *I)
         ast_arena_free(s->arena);
         free(s->name);
         free(s->text);
+        free(s->line_start);
         free(s);
         s = next;
     }
@@ -646,6 +648,24 @@ void interp_canvas(Interp *I, RsCanvas *c)
 
 /* {====== Running code ======} */
 
+/* Where each line of s starts, so that every diagnostic and warning finds
+ * its line at once (scanning from the top for each of many warnings made
+ * the lint quadratic). Without memory for it, lines are found by scanning. */
+static void index_lines(Source *s)
+{
+    size_t n = 1;
+    for (size_t i = 0; i < s->len; i++)
+        n += s->text[i] == '\n';
+    s->line_start = n <= INT_MAX ? malloc(sizeof(size_t) * n) : NULL;
+    if (!s->line_start)
+        return;
+    s->nlines = 0;
+    s->line_start[s->nlines++] = 0;
+    for (size_t i = 0; i < s->len; i++)
+        if (s->text[i] == '\n')
+            s->line_start[s->nlines++] = i + 1;
+}
+
 static Source *add_source(Interp *I, const char *name, const char *src, size_t len)
 {
     Source *s = calloc(1, sizeof *s);
@@ -664,6 +684,7 @@ static Source *add_source(Interp *I, const char *name, const char *src, size_t l
     memcpy(s->text, src, len);
     s->text[len] = 0;
     s->len = len;
+    index_lines(s);
     s->next = I->sources;
     I->sources = s;
     return s;

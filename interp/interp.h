@@ -61,6 +61,9 @@ typedef struct Source {
     char *text;            /* NUL-terminated copy */
     size_t len;
     AstArena *arena;       /* its AST */
+    size_t *line_start;    /* where each line starts (line k + 1 at line_start[k]); NULL if
+                              it could not be allocated: then lines are found by scanning */
+    int nlines;
 } Source;
 
 /* One frame of the call trace (for "in 'f' called at ..."). */

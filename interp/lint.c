@@ -91,21 +91,37 @@ static void warn_last_xform(Interp *I, const Ast *e)
                      "it where you draw)", b->name);
 }
 
-/* The source text where loc starts. */
-static const char *text_at(const Source *src, SrcLoc loc)
+/* A lint of one chunk. */
+typedef struct Lint {
+    Interp *I;
+    const Source *src;
+} Lint;
+
+/* The source text where loc starts, or NULL (the source indexes its lines:
+ * a scan from the top per declaration made many declarations quadratic). */
+static const char *text_at(const Lint *L, SrcLoc loc)
 {
+    const Source *src = L->src;
     const char *p = src->text, *end = src->text + src->len;
-    for (int line = 1; line < loc.first_line && p < end; p++)
-        if (*p == '\n')
-            line++;
+    if (src->line_start) {
+        if (loc.first_line < 1 || loc.first_line > src->nlines)
+            return NULL;
+        p += src->line_start[loc.first_line - 1];
+    } else {
+        for (int line = 1; line < loc.first_line && p < end; p++)
+            if (*p == '\n')
+                line++;
+    }
     return p + loc.first_column - 1 <= end ? p + loc.first_column - 1 : end;
 }
 
 /* Does the declaration start with one of C's integer type names? */
-static bool c_integer_decl(const Source *src, const Ast *let)
+static bool c_integer_decl(Lint *L, const Ast *let)
 {
     static const char *const names[] = {"int", "long", "short", "unsigned", "char", NULL};
-    const char *t = text_at(src, let->loc);
+    const char *t = text_at(L, let->loc);
+    if (!t)
+        return false;
     for (int i = 0; names[i]; i++) {
         size_t n = strlen(names[i]);
         if (strncmp(t, names[i], n) == 0 && (t[n] == ' ' || t[n] == '\t'))
@@ -132,24 +148,28 @@ static const Ast *division(const Ast *e)
 /* int x = a / b: C divides integers and keeps a whole number; here / is
  * exact and int declares like let, so the value silently keeps its
  * fraction. */
-static void warn_int_division(Interp *I, const Ast *let)
+static void warn_int_division(Lint *L, const Ast *let)
 {
-    if (!c_integer_decl(I->cur_src, let))
+    bool any = false;
+    for (int k = -1; k < let->nitems && !any; k++)
+        any = division((k < 0 ? let : let->items[k])->a) != NULL;
+    if (!any || !c_integer_decl(L, let))
         return;
     for (int k = -1; k < let->nitems; k++) {
         const Ast *d = k < 0 ? let : let->items[k];
         const Ast *div = division(d->a);
         if (div)
-            diag_warning(stderr, I->cur_src, div->loc,
+            diag_warning(stderr, L->src, div->loc,
                          "'/' divides exactly here, and a variable declared int keeps the "
                          "fraction (7 / 2 is 3.5); C's integer division is int(a / b)");
     }
 }
 
-static void walk(Interp *I, const Ast *n, bool top);
+static void walk(Lint *L, const Ast *n, bool top);
 
-static void walk_block(Interp *I, const Ast *block, bool top)
+static void walk_block(Lint *L, const Ast *block, bool top)
 {
+    Interp *I = L->I;
     for (int i = 0; i < block->nitems; i++) {
         const Ast *s = block->items[i];
         if (s->kind == AST_EXPR) {
@@ -158,26 +178,26 @@ static void walk_block(Interp *I, const Ast *block, bool top)
                 warn_last_xform(I, s->a);
         }
         if (s->kind == AST_LET)
-            warn_int_division(I, s);
-        walk(I, s, false);
+            warn_int_division(L, s);
+        walk(L, s, false);
     }
 }
 
-static void walk(Interp *I, const Ast *n, bool top)
+static void walk(Lint *L, const Ast *n, bool top)
 {
     if (!n)
         return;
     if (n->kind == AST_BLOCK) {
-        walk_block(I, n, top);
+        walk_block(L, n, top);
         return;
     }
-    walk(I, n->a, false);
-    walk(I, n->b, false);
-    walk(I, n->c, false);
-    walk(I, n->d, false);
+    walk(L, n->a, false);
+    walk(L, n->b, false);
+    walk(L, n->c, false);
+    walk(L, n->d, false);
     if (n->kind != AST_STR)
         for (int i = 0; i < n->nitems; i++)
-            walk(I, n->items[i], false);
+            walk(L, n->items[i], false);
 }
 
 /* Is there a use of name (not its definition) anywhere under n? */
@@ -207,19 +227,26 @@ static void warn_p5_entry_points(Interp *I, const Ast *root)
     static const char *const how[] = {"call setup() before the drawing",
                                       "call draw(), or write frames(n) { draw() } for an "
                                       "animation of n frames"};
+    int used[2] = {-1, -1}; /* whether the chunk mentions each name, found once */
     for (int i = 0; i < root->nitems; i++) {
         const Ast *f = root->items[i];
-        for (int k = 0; k < 2 && f->kind == AST_FN; k++)
-            if (strcmp(f->str, names[k]) == 0 && !mentions(root, names[k]))
+        for (int k = 0; k < 2 && f->kind == AST_FN; k++) {
+            if (strcmp(f->str, names[k]) != 0)
+                continue;
+            if (used[k] < 0)
+                used[k] = mentions(root, names[k]);
+            if (!used[k])
                 diag_warning(stderr, I->cur_src, f->loc,
                              "%s() is defined but never called: a script runs from top to "
                              "bottom, and nothing calls %s() for you as in p5.js; %s",
                              names[k], names[k], how[k]);
+        }
     }
 }
 
 void lint_chunk(Interp *I, const Ast *root)
 {
-    walk(I, root, true);
+    Lint L = {I, I->cur_src};
+    walk(&L, root, true);
     warn_p5_entry_points(I, root);
 }
