@@ -1268,6 +1268,11 @@ static bool is_statement(AstKind k)
 
 void ev_prepare(Ast *n)
 {
+    for (; n && n->kind == AST_IF; n = n->c) { /* an else-if chain in a loop */
+        n->run = (void (*)(void))stmt_handler(n);
+        ev_prepare(n->a);
+        ev_prepare(n->b);
+    }
     if (!n)
         return;
     if (n->kind == AST_NAMED || n->kind == AST_PARAM) {

@@ -185,6 +185,10 @@ static void walk_block(Lint *L, const Ast *block, bool top)
 
 static void walk(Lint *L, const Ast *n, bool top)
 {
+    for (; n && n->kind == AST_IF; n = n->c) { /* an else-if chain in a loop */
+        walk(L, n->a, false);
+        walk(L, n->b, false);
+    }
     if (!n)
         return;
     if (n->kind == AST_BLOCK) {
@@ -203,6 +207,9 @@ static void walk(Lint *L, const Ast *n, bool top)
 /* Is there a use of name (not its definition) anywhere under n? */
 static bool mentions(const Ast *n, const char *name)
 {
+    for (; n && n->kind == AST_IF; n = n->c) /* an else-if chain in a loop */
+        if (mentions(n->a, name) || mentions(n->b, name))
+            return true;
     if (!n)
         return false;
     if (n->kind == AST_IDENT && strcmp(n->str, name) == 0)

@@ -562,11 +562,14 @@ static void resolve_stmt(Rv *r, Ast *n)
         break;
     case AST_INCDEC: resolve_target(r, n->a, false); break;
     case AST_EXPR: resolve_expr(r, n->a); break;
-    case AST_IF:
-        resolve_expr(r, n->a);
-        resolve_block(r, n->b);
-        if (n->c)
-            n->c->kind == AST_IF ? resolve_stmt(r, n->c) : resolve_block(r, n->c);
+    case AST_IF: /* an else-if chain in a loop: it is as long as it is deep */
+        for (Ast *c = n; c; c = c->c && c->c->kind == AST_IF ? c->c : NULL) {
+            rv_tick(r);
+            resolve_expr(r, c->a);
+            resolve_block(r, c->b);
+            if (c->c && c->c->kind != AST_IF)
+                resolve_block(r, c->c);
+        }
         break;
     case AST_WHILE:
         resolve_expr(r, n->a);
