@@ -404,12 +404,12 @@ typedef struct FormatCall {
 static void format_call(Interp *I, void *ud)
 {
     FormatCall *c = ud;
-    val_format(I, c->b, c->v, true);
+    val_format_brief(I, c->b, c->v, 200);
 }
 
-/* v as the language prints it. Help runs between statements, outside any
- * error boundary, and formatting may reach a limit (string length, steps) or
- * run out of memory: then the message says so instead. */
+/* The first 200 bytes or so of v as the language prints it. Help runs
+ * between statements, outside any error boundary, and formatting may reach
+ * the step limit or run out of memory: then the message says so instead. */
 static void format_value(Interp *I, StrBuf *b, Value v)
 {
     FormatCall c = {b, v};

@@ -6,6 +6,7 @@
 
 #include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -614,13 +615,16 @@ static void open_container(Interp *I, StrBuf *b, Value v, const Value *items, in
     walk_push(I, v.as.obj, items, NULL, NULL, n);
 }
 
-void val_format(Interp *I, StrBuf *b, Value v, bool quote)
+/* val_format, or with cap < SIZE_MAX its brief form: it stops once b
+ * holds more than cap bytes and is not held to the string-length limit. */
+static void format_upto(Interp *I, StrBuf *b, Value v, bool quote, size_t cap)
 {
     const Value *items;
     int n;
     if (!items_of(v, true, &items, &n)) {
         format_leaf(b, v, quote);
-        val_check_string(I, b->len);
+        if (cap == SIZE_MAX)
+            val_check_string(I, b->len);
         return;
     }
     size_t base = I->nwalk;
@@ -645,6 +649,21 @@ void val_format(Interp *I, StrBuf *b, Value v, bool quote)
             sb_puts(b, c.as.obj->type == OBJ_LIST ? "[...]" : c.as.obj->type == OBJ_TUPLE ? "(...)" : "{...}");
         else
             open_container(I, b, c, items, n);
-        val_check_string(I, b->len);
+        if (cap == SIZE_MAX) {
+            val_check_string(I, b->len);
+        } else if (b->len > cap) {
+            walk_unwind(I, base);
+            return;
+        }
     }
+}
+
+void val_format(Interp *I, StrBuf *b, Value v, bool quote)
+{
+    format_upto(I, b, v, quote, SIZE_MAX);
+}
+
+void val_format_brief(Interp *I, StrBuf *b, Value v, size_t cap)
+{
+    format_upto(I, b, v, true, cap);
 }

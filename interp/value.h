@@ -237,6 +237,10 @@ void sb_printf(StrBuf *b, const char *fmt, ...)
  * string-length limit is an error (so b should be interp_scratch(I), which
  * an error cannot leak). */
 void val_format(Interp *I, StrBuf *b, Value v, bool quote);
+/* The start of v's printed form (strings quoted), for a glimpse of a value:
+ * it stops soon after cap bytes, so b may end mid-item, and it is not held
+ * to the string-length limit; items still count steps. */
+void val_format_brief(Interp *I, StrBuf *b, Value v, size_t cap);
 
 /* Shortest text that reads back as n; integers without a decimal point. */
 void val_format_num(char *buf, size_t cap, double n);
