@@ -7,6 +7,7 @@
 #include "parse.h"
 #include "resolve.h"
 #include "xmath.h"
+#include "core/where.h"
 
 #include <limits.h>
 #include <stdarg.h>
@@ -575,32 +576,35 @@ void interp_new_budget(Interp *I)
     interp_gc(I);
 }
 
+/* From an installed gfxlab's folder to the sample images, and where the
+ * build meant to install them (both set by the build). */
+#ifndef GFX_SAMPLES_REL
+#define GFX_SAMPLES_REL "../share/gfxlab/samples"
+#endif
 #ifndef GFX_SAMPLES_DIR
 #define GFX_SAMPLES_DIR ""
 #endif
-#ifndef GFX_SOURCE_SAMPLES
-#define GFX_SOURCE_SAMPLES ""
-#endif
 
-static bool is_dir(const char *path)
-{
-    struct stat st;
-    return path[0] && stat(path, &st) == 0 && S_ISDIR(st.st_mode);
-}
-
-const char *interp_samples_dir(void)
+bool interp_samples_dir(char *buf, size_t cap)
 {
     const char *env = getenv("GFX_SAMPLES");
-    if (env && env[0])
-        return env;
-    if (is_dir(GFX_SAMPLES_DIR))
-        return GFX_SAMPLES_DIR;
-    return is_dir(GFX_SOURCE_SAMPLES) ? GFX_SOURCE_SAMPLES : NULL;
+    char dir[PATH_MAX];
+    if (env && env[0]) {
+        int n = snprintf(buf, cap, "%s", env);
+        return n > 0 && (size_t)n < cap;
+    }
+    if (rs_source_dir(dir, sizeof dir)) /* a build tree: the source tree's copy */
+        return rs_find_under(dir, "examples/data", true, buf, cap);
+    if (rs_exe_dir(dir, sizeof dir) && rs_find_under(dir, GFX_SAMPLES_REL, true, buf, cap))
+        return true; /* beside the installed program, wherever the tree was copied */
+    return GFX_SAMPLES_DIR[0] && rs_find_under(GFX_SAMPLES_DIR, ".", true, buf, cap);
 }
 
 int interp_set_files(Interp *I, const char *out_dir, const char *script_dir, bool sandbox)
 {
-    RsFiles *f = rs_files_new(&I->rs, out_dir, script_dir, interp_samples_dir(), sandbox);
+    char samples[PATH_MAX];
+    bool have_samples = interp_samples_dir(samples, sizeof samples);
+    RsFiles *f = rs_files_new(&I->rs, out_dir, script_dir, have_samples ? samples : NULL, sandbox);
     if (!f)
         return -1;
     if (I->files) { /* keep what the old policy recorded and its limits */
