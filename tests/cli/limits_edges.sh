@@ -18,6 +18,15 @@ echo 'print("ran")' >> lets.gfx
 expect_rc 70 "$GFX" -q --max-steps 10 lets.gfx
 check '[ ! -s stdout.txt ]' "a step limit reached while resolving runs nothing"
 check 'grep -q "^lets.gfx:[0-9]*:1: error: step limit of 10 reached" stderr.txt' "resolver steps, located"
+# a loop with an empty body once reached the limit with no location
+printf 'fn spin() {\n    while true { }\n}\nspin()\n' > empty.gfx
+expect_rc 70 "$GFX" -q --max-steps 1000 empty.gfx
+expect_file stderr.txt "empty.gfx:2:5: error: step limit of 1000 reached (raise it with --max-steps)
+    2 |     while true { }
+      |     ^~~~~~~~~~~~~~
+  in spin(), called at empty.gfx:4:1"
+expect_rc 70 "$GFX" -q --max-time 0.2 -e 'for i in 0..1e9 { }'
+check 'grep -q "^<-e>:1:1: error: wall time limit of 0.2 seconds reached" stderr.txt' "an empty for loop, located"
 # nested calls: --max-depth 50 allows 50
 printf 'fn f(n) { if n == 0 { return 0 } return 1 + f(n - 1) }\nprint(f(depth - 1))\n' > depth.gfx
 expect_rc 0 "$GFX" -q --max-depth 50 -D depth=50 depth.gfx
