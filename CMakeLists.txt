@@ -20,9 +20,11 @@ add_compile_definitions(_POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
 # Turbo C headers) through this file beside it (runtime/core/where.h).
 file(WRITE ${CMAKE_BINARY_DIR}/gfxlab-source-tree "${CMAKE_SOURCE_DIR}\n")
 if(GFX_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+  # float-cast-overflow: a double out of an integer's range converted to it
+  # (gcc leaves it out of "undefined"; clang includes it)
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)
 endif()
 
 if(GFX_FUZZ)

@@ -148,12 +148,16 @@ static Value num_binop(Interp *I, const Ast *n, int op, double a, double b)
     }
 }
 
-static Value concat(Interp *I, Value a, Value b)
+static Value concat(Interp *I, const Ast *n, Value a, Value b)
 {
+    const Ast *call = I->cur_call;
+    I->cur_call = n; /* a limit reached while joining points at the '+' */
     StrBuf *sb = interp_scratch(I);
-    val_format(sb, a, false);
-    val_format(sb, b, false);
-    return val_str(I, sb->s ? sb->s : "", sb->len);
+    val_format(I, sb, a, false);
+    val_format(I, sb, b, false);
+    Value s = val_str(I, sb->s ? sb->s : "", sb->len);
+    I->cur_call = call;
+    return s;
 }
 
 /* Element-wise tuple arithmetic: t op u (both tuples) or t op scalar. */
@@ -180,9 +184,13 @@ static Value tuple_arith(Interp *I, const Ast *n, int op, Value a, Value b)
     return out;
 }
 
-static Value list_concat(Interp *I, Value a, Value b)
+static Value list_concat(Interp *I, const Ast *n, Value a, Value b)
 {
     ObjList *x = AS_LIST(a), *y = AS_LIST(b);
+    if (x->len + y->len > I->lim.max_list)
+        interp_limit(I, RS_LIMIT_LIST, n,
+                     "list length limit of %d items reached (raise it with --max-list)",
+                     I->lim.max_list);
     Value out = val_list(I, x->len + y->len);
     ObjList *o = AS_LIST(out);
     if (x->len)
@@ -240,7 +248,7 @@ static Value xform_mul(Interp *I, const Ast *n, Value a, Value b)
 
 static Value compare_strings(Interp *I, const Ast *n, int op, Value a, Value b)
 {
-    int c = strcmp(AS_STR(a)->chars, AS_STR(b)->chars);
+    int c = val_str_compare(AS_STR(a), AS_STR(b));
     switch (op) {
     case '<': return val_bool(c < 0);
     case '>': return val_bool(c > 0);
@@ -263,13 +271,13 @@ Value ev_binop(Interp *I, const Ast *at, int op, Value a, Value b)
 static Value binop_slow(Interp *I, const Ast *n, int op, Value a, Value b)
 {
     if (op == OP_EQ)
-        return val_bool(val_equal(a, b));
+        return val_bool(val_equal(I, a, b));
     if (op == OP_NE)
-        return val_bool(!val_equal(a, b));
+        return val_bool(!val_equal(I, a, b));
     if (op == '+' && (val_is(a, OBJ_STR) || val_is(b, OBJ_STR)))
-        return concat(I, a, b);
+        return concat(I, n, a, b);
     if (op == '+' && val_is(a, OBJ_LIST) && val_is(b, OBJ_LIST))
-        return list_concat(I, a, b);
+        return list_concat(I, n, a, b);
     if (op == '*' && val_is(a, OBJ_XFORM))
         return xform_mul(I, n, a, b);
     if ((op == '+' || op == '-' || op == '*' || op == '/') &&
@@ -432,7 +440,7 @@ static Value h_eq(Interp *I, const Ast *n)
     interp_push(I, a);
     Value b = EVAL(n->b);
     interp_popn(I, 1);
-    bool eq = a.type == VAL_NUM && b.type == VAL_NUM ? a.as.num == b.as.num : val_equal(a, b);
+    bool eq = a.type == VAL_NUM && b.type == VAL_NUM ? a.as.num == b.as.num : val_equal(I, a, b);
     return val_bool(n->op == OP_EQ ? eq : !eq);
 }
 
@@ -657,9 +665,8 @@ static void bind_params(Interp *I, ObjFn *fn, const Ast *call, size_t argbase, i
         const Ast *arg = call ? call->items[i] : NULL;
         int p = i;
         if (arg && arg->kind == AST_NAMED) {
-            for (p = 0; p < np && strcmp(decl->items[p]->str, arg->str) != 0; p++)
-                ;
-            if (p == np)
+            p = rv_param_index(decl, arg->str);
+            if (p < 0)
                 rt_error(I, arg, "unknown argument '%s' to '%s'", arg->str, fn->name);
             if (I->stack[base + (size_t)p].type != VAL_UNDEF)
                 rt_error(I, arg, "argument '%s' to '%s' given twice", arg->str, fn->name);
@@ -688,8 +695,26 @@ static void fill_defaults(Interp *I, ObjFn *fn)
 
 __attribute__((noinline)) _Noreturn static void too_deep(Interp *I, const Ast *call)
 {
-    rt_error(I, call, "stack overflow: more than %d nested calls (raise it with --max-depth)",
-             I->lim.max_depth);
+    interp_limit(I, RS_LIMIT_DEPTH, call,
+                 "stack overflow: more than %d nested calls (raise it with --max-depth)",
+                 I->lim.max_depth);
+}
+
+__attribute__((noinline)) _Noreturn static void c_stack_full(Interp *I, const Ast *call)
+{
+    interp_limit(I, RS_LIMIT_DEPTH, call,
+                 "stack overflow: %d nested calls fill the interpreter's stack (calls inside "
+                 "deeply nested expressions take more of it)", I->depth);
+}
+
+/* Each call nests C frames too: deep expressions around calls fill the C
+ * stack sooner than the depth limit. */
+static inline void stack_check(Interp *I, const Ast *call)
+{
+    uintptr_t here = interp_stack_here();
+    size_t used = here < I->stack_base ? I->stack_base - here : here - I->stack_base;
+    if (I->stack_room && used > I->stack_room)
+        c_stack_full(I, call);
 }
 
 /* Run fn's body in the frame at base, whose slots hold the bound parameters
@@ -729,6 +754,7 @@ static Value call_fn(Interp *I, ObjFn *fn, const Ast *call, size_t argbase, int 
     const Ast *decl = fn->decl;
     if (I->depth >= I->lim.max_depth)
         too_deep(I, call);
+    stack_check(I, call);
     interp_gc_maybe(I);
     size_t base = I->sp;
     interp_reserve(I, (size_t)decl->nslots);
@@ -770,6 +796,7 @@ static Value h_call_pos(Interp *I, const Ast *n)
     I->sp = base + 1 + ns;
     if (I->depth >= I->lim.max_depth)
         too_deep(I, n);
+    stack_check(I, n);
     interp_gc_maybe(I);
     Value r = run_frame(I, fn, n, base + 1, false);
     I->sp = base;
@@ -1546,6 +1573,11 @@ static bool is_statement(AstKind k)
 
 void ev_prepare(Ast *n)
 {
+    for (; n && n->kind == AST_IF; n = n->c) { /* an else-if chain in a loop */
+        n->run = (void (*)(void))stmt_handler(n);
+        ev_prepare(n->a);
+        ev_prepare(n->b);
+    }
     if (!n)
         return;
     if (n->kind == AST_NAMED || n->kind == AST_PARAM) {
@@ -1586,11 +1618,10 @@ static void echo(Interp *I, Value v)
 {
     if (v.type == VAL_NIL)
         return;
-    StrBuf sb;
-    sb_init(&sb);
-    val_format(&sb, v, true);
-    fprintf(I->out, "%s\n", sb.s ? sb.s : "");
-    sb_free(&sb);
+    StrBuf *sb = interp_scratch(I);
+    val_format(I, sb, v, true);
+    sb_puts(sb, "\n");
+    fwrite(sb->s, 1, sb->len, I->out);
 }
 
 void ev_run_chunk(Interp *I, const Ast *root, bool repl)
@@ -1608,6 +1639,7 @@ void ev_run_chunk(Interp *I, const Ast *root, bool repl)
             exec_fn(I, root->items[i]);
     for (int i = 0; i < root->nitems; i++) {
         const Ast *s = root->items[i];
+        I->cur_stmt = s; /* an error without a node of its own points here */
         step(I);
         interp_gc_maybe(I);
         if (s->kind == AST_FN)
