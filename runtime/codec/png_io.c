@@ -210,6 +210,8 @@ static int z_last_block(PngZ *z, const uint8_t *d, size_t n, uint64_t *start, ui
         z->inf.avail_out = (uInt)z->lv.piece;
         int rc = inflate(&z->inf, Z_BLOCK), dt = z->inf.data_type;
         uint64_t at = (uint64_t)z->inf.total_in * 8 - (uint64_t)(dt & 7);
+        if (rc == Z_MEM_ERROR) /* its window, allocated on the first call */
+            return rs_fail(z->ctx, "out of memory");
         if (rc != Z_OK)
             return rs_fail(z->ctx, "PNG encoding failed (a piece does not inflate)");
         if ((dt & 128) && (dt & 64)) { /* just after the last block's end code */

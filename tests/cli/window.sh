@@ -42,7 +42,13 @@ for try in 1 2 3 4 5; do
     i=0
     until DISPLAY=:$n timeout 5 xwininfo -root >/dev/null 2>&1 || ! kill -0 $xvfb 2>/dev/null ||
         [ $i -gt 100 ]; do sleep 0.1; i=$((i+1)); done
-    if DISPLAY=:$n timeout 5 xwininfo -root >/dev/null 2>&1; then break; fi
+    # ours must be the one answering (its process holds the display's lock
+    # file): when the number is taken, our Xvfb exits and the display that
+    # answers is another test's, which may go away while we use it
+    if kill -0 $xvfb 2>/dev/null && DISPLAY=:$n timeout 5 xwininfo -root >/dev/null 2>&1 &&
+        [ "$(tr -d ' \n' < /tmp/.X$n-lock 2>/dev/null)" = "$xvfb" ]; then
+        break
+    fi
     kill $xvfb 2>/dev/null; xvfb=""
 done
 [ -n "$xvfb" ] || { echo "FAIL: Xvfb did not start:"; cat xvfb.log; exit 1; }
