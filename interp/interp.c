@@ -387,11 +387,11 @@ _Noreturn static void raise_stop(Interp *I)
         interp_limit(I, c->limit, NULL, "step limit of %llu reached (raise it with --max-steps)",
                      (unsigned long long)I->lim.max_steps);
     case RS_LIMIT_WALL:
-        interp_limit(I, c->limit, NULL, "wall time limit of %g seconds reached (raise it with "
-                     "--max-time)", I->lim.max_seconds);
+        interp_limit(I, c->limit, NULL, "wall time limit of %g second%s reached (raise it with "
+                     "--max-time)", I->lim.max_seconds, I->lim.max_seconds == 1 ? "" : "s");
     case RS_LIMIT_CPU:
-        interp_limit(I, c->limit, NULL, "CPU time limit of %g seconds reached (raise it with "
-                     "--max-cpu)", I->lim.max_cpu);
+        interp_limit(I, c->limit, NULL, "CPU time limit of %g second%s reached (raise it with "
+                     "--max-cpu)", I->lim.max_cpu, I->lim.max_cpu == 1 ? "" : "s");
     case RS_LIMIT_NONE:
         interp_raise(I, 70, NULL, "%s", c->err[0] ? c->err : "stopped");
     default: /* a limit the runtime words itself (output files, ...) */

@@ -418,14 +418,16 @@ static void ending_of(const Options *o, const Supervised *s, int rc, Ending *e)
         if (s->killed_wall) {
             e->limit = RS_LIMIT_WALL;
             e->limit_value = o->lim.max_seconds;
-            snprintf(e->msg, sizeof e->msg, "wall time limit of %g seconds reached (the run "
-                     "was stopped from outside; raise it with --max-time)", e->limit_value);
+            snprintf(e->msg, sizeof e->msg, "wall time limit of %g second%s reached (the run "
+                     "was stopped from outside; raise it with --max-time)", e->limit_value,
+                     e->limit_value == 1 ? "" : "s");
         } else if (o->lim.max_cpu > 0 && (sig == SIGXCPU || (sig == SIGKILL &&
                                                              cpu >= o->lim.max_cpu))) {
             e->limit = RS_LIMIT_CPU;
             e->limit_value = o->lim.max_cpu;
-            snprintf(e->msg, sizeof e->msg, "CPU time limit of %g seconds reached (the run was "
-                     "stopped by the system; raise it with --max-cpu)", e->limit_value);
+            snprintf(e->msg, sizeof e->msg, "CPU time limit of %g second%s reached (the run was "
+                     "stopped by the system; raise it with --max-cpu)", e->limit_value,
+                     e->limit_value == 1 ? "" : "s");
         } else {
             e->signal = sig;
             e->status = "signal";

@@ -183,10 +183,11 @@ static int check_limits(RsCtx *ctx)
         return rs_stop(ctx, RS_LIMIT_STEPS, "step limit of %llu reached",
                        (unsigned long long)ctx->max_steps);
     if (ctx->max_wall > 0 && rs_clock_wall() - ctx->wall_start >= ctx->max_wall)
-        return rs_stop(ctx, RS_LIMIT_WALL, "wall time limit of %g seconds reached",
-                       ctx->max_wall);
+        return rs_stop(ctx, RS_LIMIT_WALL, "wall time limit of %g second%s reached",
+                       ctx->max_wall, ctx->max_wall == 1 ? "" : "s");
     if (ctx->max_cpu > 0 && rs_clock_cpu() >= ctx->max_cpu)
-        return rs_stop(ctx, RS_LIMIT_CPU, "CPU time limit of %g seconds reached", ctx->max_cpu);
+        return rs_stop(ctx, RS_LIMIT_CPU, "CPU time limit of %g second%s reached", ctx->max_cpu,
+                       ctx->max_cpu == 1 ? "" : "s");
     return RS_OK;
 }
 

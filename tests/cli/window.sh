@@ -68,6 +68,9 @@ window_of() {
     return 1
 }
 pixel() { convert "$1" -format "%[pixel:p{$2,$3}]" info:; }
+# settle CONDITION: wait up to 10 s for CONDITION (a loaded machine is slow
+# to pass events through the X server)
+settle() { i=0; until eval "$1" || [ $i -gt 100 ]; do sleep 0.1; i=$((i+1)); done; }
 
 # {====== A script's picture ======}
 "$GFX" --window -o out win.gfx > w.out 2> w.err &
@@ -79,10 +82,10 @@ check '[ "$(compare -metric AE shot.png big.png null: 2>&1)" = 0 ]' \
     "the window shows the canvas enlarged 8 times, pixel for pixel"
 check 'xdotool getwindowname $id | grep -q "40x30 at 8x"' "the title names the size and factor"
 xdotool mousemove --window "$id" 81 41
-sleep 0.3
+settle 'xdotool getwindowname $id | grep -q "(10, 5)"'
 check 'xdotool getwindowname $id | grep -q "(10, 5)"' "the title shows the mouse at canvas (10, 5)"
 xdotool key --window "$id" s
-sleep 0.5
+settle 'xdotool getwindowname $id | grep -q "saved out/win-window-1.png"'
 check '[ "$(compare -metric AE out/win-window-1.png out/win.png null: 2>&1)" = 0 ]' \
     "s saves the picture shown (out/win-window-1.png)"
 check 'xdotool getwindowname $id | grep -q "saved out/win-window-1.png"' "the title says where it saved"
@@ -97,10 +100,12 @@ printf 'canvas(20, 10)\nframes(2, delay: 60) {\n  if frame == 0 { background(RED
 gfx=$!
 id=$(window_of '^gfxlab: anim - ') || { cat a.err; kill $gfx 2>/dev/null; fails=$((fails+1)); finish; }
 seen=""
-for k in 1 2 3 4 5 6 7 8 9 10 11 12; do
+k=0
+until { echo "$seen" | grep -q "srgb(170,0,0)" && echo "$seen" | grep -q "srgb(0,170,0)"; } ||
+    [ $k -gt 40 ]; do
     import -window "$id" f.png
     seen="$seen $(pixel f.png 5 5)"
-    sleep 0.2
+    sleep 0.2; k=$((k+1))
 done
 check 'echo "$seen" | grep -q "srgb(170,0,0)" && echo "$seen" | grep -q "srgb(0,170,0)"' \
     "both frames are shown in turn (saw:$seen)"
@@ -135,11 +140,10 @@ id=$(window_of '^gfxlab: repl - ') || { cat r.err; exec 4>&-; kill $gfx 2>/dev/n
 import -window "$id" r1.png
 check '[ "$(pixel r1.png 3 3)" = "srgb(170,0,0)" ]' "the REPL's picture is in the window"
 printf 'background(GREEN)\n' >&4
-sleep 1
-import -window "$id" r2.png
+settle 'import -window "$id" r2.png && [ "$(pixel r2.png 3 3)" = "srgb(0,170,0)" ]'
 check '[ "$(pixel r2.png 3 3)" = "srgb(0,170,0)" ]' "the window follows the next statement"
 printf ':window\n' >&4
-sleep 0.5
+settle '! xwininfo -id $id >/dev/null 2>&1 || ! xwininfo -id $id | grep -q IsViewable'
 check '! xwininfo -id $id >/dev/null 2>&1 || ! xwininfo -id $id | grep -q IsViewable' ":window closes it"
 exec 4>&-
 wait $gfx
