@@ -94,5 +94,9 @@ endif()
 
 # ---- tests ----
 enable_testing()
+if(EMSCRIPTEN) # the browser build (web/tools/build.sh): the playground's module only
+  add_subdirectory(web)
+  return()
+endif()
 add_subdirectory(tests)
 add_subdirectory(bgi)
