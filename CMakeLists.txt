@@ -75,6 +75,13 @@ add_library(gfx_interp STATIC ${GFX_INTERP_SRC})
 target_include_directories(gfx_interp PUBLIC ${CMAKE_SOURCE_DIR}/interp)
 target_compile_options(gfx_interp PRIVATE ${GFX_WARN})
 target_compile_definitions(gfx_interp PRIVATE GFX_VERSION="${PROJECT_VERSION}")
+# The sample images every script may load by name (load("coffee.png")): the
+# installed data folder, else (in a build tree) the source tree's copy;
+# $GFX_SAMPLES overrides both.
+include(GNUInstallDirs)
+target_compile_definitions(gfx_interp PRIVATE
+  GFX_SAMPLES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/gfxlab/samples"
+  GFX_SOURCE_SAMPLES="${CMAKE_SOURCE_DIR}/examples/data")
 target_link_libraries(gfx_interp PUBLIC gfx_grammar gfx_runtime Threads::Threads)
 if(EDIT_LIBRARY AND EDIT_INCLUDE_DIR)
   target_compile_definitions(gfx_interp PRIVATE GFX_HAVE_EDITLINE=1)
@@ -90,6 +97,22 @@ if(GFX_FUZZ)
   add_executable(fuzz_script ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_script.c)
   target_link_libraries(fuzz_script PRIVATE gfx_interp)
   target_link_options(fuzz_script PRIVATE -fsanitize=fuzzer)
+  # the runtime's loaders: one target per format, then OBJ meshes and fonts
+  foreach(fmt PNG GIF JPEG)
+    string(TOLOWER ${fmt} lower)
+    add_executable(fuzz_${lower} ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_image.c)
+    target_compile_definitions(fuzz_${lower} PRIVATE FUZZ_FORMAT=IMG_FORMAT_${fmt})
+    list(APPEND GFX_FUZZ_RT fuzz_${lower})
+  endforeach()
+  foreach(name obj font)
+    add_executable(fuzz_${name} ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_${name}.c)
+    list(APPEND GFX_FUZZ_RT fuzz_${name})
+  endforeach()
+  foreach(t ${GFX_FUZZ_RT})
+    target_compile_options(${t} PRIVATE ${GFX_WARN})
+    target_link_libraries(${t} PRIVATE gfx_runtime)
+    target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 
 # ---- tests ----

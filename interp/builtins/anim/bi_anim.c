@@ -434,8 +434,16 @@ static Value bi_frames(Interp *I, BiArgs *a)
     if (A->running)
         bi_error(I, "timelines do not nest (frames() { } inside another frames() { })");
     int n = bi_int(I, a, 0);
-    if (n < 0 || n > ANIM_MAX_FRAMES)
-        bi_arg_error(I, a, 0, "frame count must be from 0 to %d, got %d", ANIM_MAX_FRAMES, n);
+    if (n < 0)
+        bi_arg_error(I, a, 0, "frame count must not be negative, got %d", n);
+    int have = A->rec.saved ? 0 : A->rec.count;
+    if (n > ANIM_MAX_FRAMES - have && !have)
+        interp_limit(I, RS_LIMIT_FRAMES, a->node[0], "frames: %d frames are more than the limit "
+                     "of %d frames per animation", n, ANIM_MAX_FRAMES);
+    if (n > ANIM_MAX_FRAMES - have)
+        interp_limit(I, RS_LIMIT_FRAMES, a->node[0], "frames: %d more frames would make the "
+                     "animation %d frames long, past the limit of %d frames", n, have + n,
+                     ANIM_MAX_FRAMES);
     Timeline tl = {.a = a, .n = n, .inclusive = bi_bool(a, 3)};
     check_timing(I, a, &tl);
     if (A->frame_done || n == 0)
@@ -522,7 +530,7 @@ const Builtin bi_anim_table[] = {
     {"place", bi_anim_place,
      "clip:any, at:point?, rotate:num?, scale:num|point?, start:int?, speed:num=1, time:num?",
      "Draw a clip at its own local time (the timeline's frame minus start, times speed; or "
-     "time: 0..1), moved, rotated and scaled."},
+     "time: 0..1), moved, rotated (degrees, clockwise on screen as rotate()) and scaled."},
     {"save_frames", bi_anim_save_frames, "dir:str, stem:str=\"frame\", digits:int=4",
      "Write the animation as PNGs dir/frame_0000.png, ... (dir is created)."},
     {"contact_sheet", bi_anim_contact_sheet,
