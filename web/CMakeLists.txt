@@ -24,7 +24,10 @@ if(EMSCRIPTEN)
     # the C stack the CLI's run thread has for the default depth limit
     -sTOTAL_STACK=32MB
     -sEXPORTED_FUNCTIONS=${GFX_WEB_EXPORTS}
-    -sEXPORTED_RUNTIME_METHODS=FS,UTF8ToString,stringToUTF8,lengthBytesUTF8)
+    -sEXPORTED_RUNTIME_METHODS=FS,UTF8ToString,stringToUTF8,lengthBytesUTF8
+    --js-library ${CMAKE_CURRENT_SOURCE_DIR}/wasm/library_posix.js)
+  set_property(TARGET gfxlab_web APPEND PROPERTY LINK_DEPENDS
+               ${CMAKE_CURRENT_SOURCE_DIR}/wasm/library_posix.js)
   # hershey2c (the stroked fonts' table) runs under node at build time, on
   # the real file system
   set_property(TARGET hershey2c APPEND PROPERTY LINK_OPTIONS

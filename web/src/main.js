@@ -209,6 +209,10 @@ function splitArgs(s) {
 
 let ticker = null;
 
+// gfxlab's exit statuses (gfxlab --help)
+const EXIT_NAMES = {0: 'ok', 64: 'usage error', 65: 'syntax error', 70: 'runtime error',
+                    74: 'input/output error'};
+
 async function run() {
     if (runner.running) {
         return;
@@ -260,16 +264,9 @@ function finishOutcome(r) {
         err.textContent = r.stderr;
         out.append(err);
     }
-    const diags = parseDiagnostics(r.stderr, r.name);
-    const e = r.report && r.report.error;
-    if (r.rc && e && e.line && !diags.some((d) => d.line)) {
-        diags.push({severity: 'error', line: e.line, col: e.column, message: e.message,
-                    len: 1, ours: true});
-    }
-    showProblems(diags);
+    showProblems(parseDiagnostics(r.stderr, r.name));
     showOutputs(r.outputs);
-    const status = r.report && r.report.status;
-    const what = r.rc === 0 ? 'ok' : status ? status.replace(/_/g, ' ') : 'error';
+    const what = EXIT_NAMES[r.rc] || 'error';
     setStatus(r.rc === 0 ? 'ok' : 'error',
               `${r.name}: ${what} (exit ${r.rc}) in ${formatMs(r.ms)}` +
               (r.outputs.length ? ` · ${r.outputs.length} file${r.outputs.length > 1 ? 's' : ''}` : ''));

@@ -9,6 +9,8 @@
 //   /lab/out        the output folder (-o out), emptied before each run
 //   /usr/share/fonts/truetype/dejavu   the fonts, where the CLI finds them,
 //                   fetched on first use
+//   /usr/share/gfxlab/samples          the sample photos, which every script
+//                   may load by name (a link to /lab/data)
 // The files the run wrote are decoded by the runtime's own decoders and sent
 // to the page with their bytes, for display and download.
 //
@@ -183,18 +185,11 @@ async function init(m) {
     for (const f of m.fonts) {
         lazy('/usr/share/fonts/truetype/dejavu', f, m.base + 'fonts/' + f);
     }
+    mkdirs('/usr/share/gfxlab');
+    M.FS.symlink('/lab/data', '/usr/share/gfxlab/samples');
     mkdirs('/lab/out');
-    mkdirs('/tmp');
     M.FS.chdir('/lab');
     self.postMessage({type: 'ready'});
-}
-
-function readReport() {
-    try {
-        return JSON.parse(M.FS.readFile('/tmp/report.json', {encoding: 'utf8'}));
-    } catch (e) {
-        return null;
-    }
 }
 
 // Every file under /lab/out, as names relative to it.
@@ -213,20 +208,12 @@ function walk(dir, rel, list) {
     return list;
 }
 
-// The files the run wrote: first those the report lists, in the order of
-// their last write, then any others by name.
-function collectOutputs(report) {
-    const order = [];
-    for (const p of (report && report.outputs) || []) {
-        const name = String(typeof p === 'string' ? p : p.path).replace(/^(\/lab\/)?out\//, '');
-        if (order.includes(name)) {
-            order.splice(order.indexOf(name), 1);
-        }
-        order.push(name);
-    }
-    const found = walk('/lab/out', '', []).sort();
-    const names = order.filter((n) => found.includes(n))
-        .concat(found.filter((n) => !order.includes(n)));
+// The files the run wrote, in the order they were last written (the
+// in-memory file system keeps times to the millisecond), then by name.
+function collectOutputs() {
+    const mtime = (n) => M.FS.stat('/lab/out/' + n).mtime.getTime();
+    const names = walk('/lab/out', '', []).sort((a, b) => mtime(a) - mtime(b) ||
+                                                    (a < b ? -1 : a > b ? 1 : 0));
     const outputs = [], transfer = [];
     for (const name of names) {
         const path = '/lab/out/' + name;
@@ -255,17 +242,12 @@ function run(m) {
         // none
     }
     M.FS.writeFile('/lab/' + name, m.source);
-    try {
-        M.FS.unlink('/tmp/report.json');
-    } catch (e) {
-        // none
-    }
     capture = newCapture();
     sentAt = performance.now();
     const t0 = performance.now();
     let rc;
     try {
-        rc = gfxMain(['-o', 'out', '--report', '/tmp/report.json', ...(m.args || []), name]);
+        rc = gfxMain(['-o', 'out', ...(m.args || []), name]);
     } catch (e) {
         flushStream();
         capture = null;
@@ -277,9 +259,8 @@ function run(m) {
     flushStream();
     const c = capture;
     capture = null;
-    const report = readReport();
-    const {outputs, transfer} = collectOutputs(report);
-    self.postMessage({type: 'done', id: m.id, name, rc, ms, report, outputs,
+    const {outputs, transfer} = collectOutputs();
+    self.postMessage({type: 'done', id: m.id, name, rc, ms, outputs,
                       stdout: c.out.text, stderr: c.err.text,
                       dropped: c.out.dropped + c.err.dropped}, transfer);
 }
