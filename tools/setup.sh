@@ -31,6 +31,8 @@ need_pkgs() {
     # shellcheck disable=SC2086
     $SUDO apt-get install -y -qq --no-install-recommends $missing >/dev/null
 }
+# Sourced with GFX_NEED_PKGS_ONLY=1 for need_pkgs alone (web/tools/build.sh).
+if [ "${GFX_NEED_PKGS_ONLY:-0}" = 1 ]; then return 0; fi
 
 need_pkgs \
     cmake cmake  make make  gcc gcc  flex flex  bison bison  pkg-config pkg-config \

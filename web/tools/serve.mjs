@@ -2,7 +2,7 @@
 //
 //   node web/tools/serve.mjs [--port N] [--host ADDR] [SITE-DIR]
 //
-// Serves the built site (default build/web/site) on http://127.0.0.1:8080/:
+// Serves the built site (default build/web/site, or $GFX_WEB_BUILD/site) on http://127.0.0.1:8080/:
 // GET and HEAD, the right content types (application/wasm for streaming
 // compilation), the .gz beside a file when the browser accepts gzip. It
 // only reads files under the site folder and listens on loopback unless
@@ -84,8 +84,9 @@ export function serve({root, port = 8080, host = '127.0.0.1', log = true}) {
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
     const args = process.argv.slice(2);
-    const opts = {root: path.resolve(path.dirname(fileURLToPath(import.meta.url)),
-                                     '../../build/web/site')};
+    const build = process.env.GFX_WEB_BUILD ||
+        path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../build/web');
+    const opts = {root: path.join(build, 'site')};
     for (let i = 0; i < args.length; i++) {
         if (args[i] === '--port') {
             opts.port = Number(args[++i]);
