@@ -24,3 +24,7 @@ list(APPEND CMAKE_TRY_COMPILE_PLATFORM_VARIABLES GFX_WEB_DEPS GFX_EM_ROOT)
 # only in /usr/share/nodejs.
 set(CMAKE_C_COMPILER_LAUNCHER env NODE_PATH=/usr/share/nodejs)
 set(CMAKE_C_LINKER_LAUNCHER env NODE_PATH=/usr/share/nodejs)
+
+# No window in a browser (gfxlab --window is SDL2's): emscripten's own SDL2
+# would be a port it downloads, so it is never looked for.
+set(CMAKE_DISABLE_FIND_PACKAGE_SDL2 TRUE)

@@ -6,7 +6,8 @@
  * the module's exports.
  *
  * A run is the command line itself: gfx_web_main is gfxlab's main (the same
- * options, limits, implicit output file, diagnostics and --report), with
+ * options, limits, implicit output file and diagnostics; not --report,
+ * whose supervised run forks, nor --watch or --window), with
  * the script and its folder in the module's in-memory file system. The
  * picture functions decode the files a run wrote with the runtime's own
  * decoders, so the page shows exactly the pixels of the files the CLI

@@ -35,4 +35,20 @@ mergeInto(LibraryManager.library, {
     setErrNo({{{ cDefine('ECHILD') }}});
     return -1;
   },
+
+  // inotify: gfxlab --watch waits for the script to be saved again. A page
+  // has no file to save (the editor's Run is the watch): both calls fail
+  // with ENOSYS, and --watch says it cannot watch.
+  inotify_init1__sig: 'ii',
+  inotify_init1__deps: ['$setErrNo'],
+  inotify_init1: function(flags) {
+    setErrNo({{{ cDefine('ENOSYS') }}});
+    return -1;
+  },
+  inotify_add_watch__sig: 'iiii',
+  inotify_add_watch__deps: ['$setErrNo'],
+  inotify_add_watch: function(fd, path, mask) {
+    setErrNo({{{ cDefine('ENOSYS') }}});
+    return -1;
+  },
 });
