@@ -139,3 +139,4 @@ if(EMSCRIPTEN) # the browser build (web/tools/build.sh): the playground's module
 endif()
 add_subdirectory(tests)
 add_subdirectory(bgi)
+add_subdirectory(web playground) # the playground's browser test

@@ -3,8 +3,9 @@
 # Under emscripten (web/tools/build.sh configures it with
 # web/cmake/wasm-toolchain.cmake) this builds the module: gfxlab.js and
 # gfxlab.wasm, the interpreter and runtime with gfx_web.c as the entry.
-# In the native build it adds the test that builds the site and drives it
-# in headless Chromium (skipped when the wasm toolchain is absent).
+# In the native build it adds the test that drives the built site in
+# headless Chromium (skipped when the browser, the npm packages or a current
+# site are missing).
 
 if(EMSCRIPTEN)
   add_executable(gfxlab_web ${CMAKE_CURRENT_SOURCE_DIR}/wasm/gfx_web.c)
@@ -34,3 +35,10 @@ if(EMSCRIPTEN)
                -sENVIRONMENT=node -sNODERAWFS=1 -sWASM_ASYNC_COMPILATION=0)
   return()
 endif()
+
+# The native build: the playground in headless Chromium against this gfxlab
+# (web/tools/test.sh skips, exit 77, when the browser, the npm packages or a
+# current site are missing).
+add_test(NAME web/playground
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/test.sh $<TARGET_FILE:gfxlab>)
+set_tests_properties(web/playground PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200)
