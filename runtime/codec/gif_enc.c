@@ -978,6 +978,7 @@ static int gif_order_palette(GifEnc *e)
     if (!f)
         return e->failed = true, rs_fail(e->ctx, "cannot write '%s': no temporary file",
                                         e->path);
+    setvbuf(f, NULL, _IOFBF, (size_t)1 << 16); /* as the spill file's */
     int rc = gif_collect_needs(e, f, pen);
     if (e->trans >= 0) {
         placed[e->trans] = true;
@@ -1154,6 +1155,9 @@ static int gif_setup_mode(GifEnc *e, const GifEncOpts *o)
         if (!e->spill)
             return rs_fail(e->ctx, "cannot write '%s': no temporary file for the frames",
                            e->path);
+        /* whole frames go through it: a large buffer saves system calls,
+         * which cost most where files are memory (the browser build) */
+        setvbuf(e->spill, NULL, _IOFBF, (size_t)1 << 16);
     }
     return RS_OK;
 }
