@@ -61,3 +61,7 @@ cmake -S "$GFX_ROOT" -B "$GFX_BUILD" -DCMAKE_BUILD_TYPE=${GFX_BUILD_TYPE:-RelWit
 cmake --build "$GFX_BUILD" -j "$JOBS" ${GFX_TARGETS:+--target $GFX_TARGETS} \
     -- --no-print-directory >/dev/null || \
     cmake --build "$GFX_BUILD" -j 1 ${GFX_TARGETS:+--target $GFX_TARGETS}
+# GFX_WEB=1: the browser playground too (docs/playground.md)
+if [ "${GFX_WEB:-0}" = 1 ]; then
+    sh "$GFX_ROOT/web/tools/build.sh"
+fi
