@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.17)
 project(gfxlab VERSION 0.1.0 LANGUAGES C)
+include(GNUInstallDirs)
 
 set(CMAKE_C_STANDARD 17)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -15,6 +16,9 @@ option(GFX_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # Same output bytes at every optimization level and with every compiler.
 add_compile_options(-ffp-contract=off -fno-fast-math)
 add_compile_definitions(_POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
+# A program in this build tree finds the source tree (the sample images, the
+# Turbo C headers) through this file beside it (runtime/core/where.h).
+file(WRITE ${CMAKE_BINARY_DIR}/gfxlab-source-tree "${CMAKE_SOURCE_DIR}\n")
 if(GFX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
@@ -51,8 +55,21 @@ target_include_directories(gfx_runtime PUBLIC ${CMAKE_SOURCE_DIR}/runtime)
 target_compile_options(gfx_runtime PRIVATE ${GFX_WARN})
 target_link_libraries(gfx_runtime PUBLIC PNG::PNG ZLIB::ZLIB GIF::GIF JPEG::JPEG
                       Freetype::Freetype m)
-target_compile_definitions(gfx_runtime PRIVATE
-  GFX_DEFAULT_FONT_DIR="/usr/share/fonts/truetype/dejavu")
+# Where the text builtins find DejaVu (Debian: fonts-dejavu-core); elsewhere
+# fontconfig says where DejaVuSans.ttf is.
+set(GFX_FONT_DIR_DEFAULT /usr/share/fonts/truetype/dejavu)
+if(NOT EXISTS ${GFX_FONT_DIR_DEFAULT}/DejaVuSans.ttf)
+  find_program(GFX_FC_MATCH fc-match)
+  if(GFX_FC_MATCH)
+    execute_process(COMMAND ${GFX_FC_MATCH} -f "%{file}" "DejaVu Sans:style=Book"
+                    OUTPUT_VARIABLE fc_file ERROR_QUIET)
+    if(fc_file MATCHES "/DejaVuSans\\.ttf$")
+      get_filename_component(GFX_FONT_DIR_DEFAULT ${fc_file} DIRECTORY)
+    endif()
+  endif()
+endif()
+set(GFX_FONT_DIR ${GFX_FONT_DIR_DEFAULT} CACHE PATH "Folder of the DejaVu TrueType fonts")
+target_compile_definitions(gfx_runtime PRIVATE GFX_DEFAULT_FONT_DIR="${GFX_FONT_DIR}")
 include(${CMAKE_SOURCE_DIR}/runtime/bgi/stroke_fonts.cmake)
 
 # ---- grammar/: scanner, parser, AST ----
@@ -84,13 +101,15 @@ add_library(gfx_interp STATIC ${GFX_INTERP_SRC} ${CMAKE_BINARY_DIR}/help_docs.c)
 target_include_directories(gfx_interp PUBLIC ${CMAKE_SOURCE_DIR}/interp)
 target_compile_options(gfx_interp PRIVATE ${GFX_WARN})
 target_compile_definitions(gfx_interp PRIVATE GFX_VERSION="${PROJECT_VERSION}")
-# The sample images every script may load by name (load("coffee.png")): the
-# installed data folder, else (in a build tree) the source tree's copy;
-# $GFX_SAMPLES overrides both.
-include(GNUInstallDirs)
+# The sample images every script may load by name (load("coffee.png")):
+# in a build tree the source tree's copy (found through gfxlab-source-tree),
+# else the data folder relative to the installed gfxlab, else where it was
+# to be installed; $GFX_SAMPLES overrides them (interp_samples_dir).
+file(RELATIVE_PATH GFX_SAMPLES_REL ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/gfxlab/samples)
 target_compile_definitions(gfx_interp PRIVATE
-  GFX_SAMPLES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/gfxlab/samples"
-  GFX_SOURCE_SAMPLES="${CMAKE_SOURCE_DIR}/examples/data")
+  GFX_SAMPLES_REL="${GFX_SAMPLES_REL}"
+  GFX_SAMPLES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/gfxlab/samples")
 target_link_libraries(gfx_interp PUBLIC gfx_grammar gfx_runtime Threads::Threads)
 if(EDIT_LIBRARY AND EDIT_INCLUDE_DIR)
   target_compile_definitions(gfx_interp PRIVATE GFX_HAVE_EDITLINE=1)
@@ -140,3 +159,6 @@ endif()
 add_subdirectory(tests)
 add_subdirectory(bgi)
 add_subdirectory(web playground) # the playground's browser test
+
+# ---- install rules, man pages, completion and the Debian package ----
+include(${CMAKE_SOURCE_DIR}/cmake/install.cmake)

@@ -7,6 +7,7 @@
 #include "builtins.h"
 #include "diag.h"
 #include "interp.h"
+#include "version.h"
 #include "codec/png_io.h"
 #include "view.h"
 #include "window.h"
@@ -30,6 +31,7 @@ static const char usage_text[] =
     "       gfxlab                     interactive prompt (REPL)\n"
     "\n"
     "options:\n"
+    "  -e CODE             run CODE instead of a script file\n"
     "  -o, --out DIR       write output files to DIR (created if missing; default: .)\n"
     "  -D NAME=VALUE       define NAME for the script; a top-level 'let NAME = ...'\n"
     "                      keeps this value (VALUE: number, true/false, #colour or text)\n"
@@ -64,7 +66,7 @@ static const char usage_text[] =
     "  --list-builtins     list every builtin function (--markdown for docs/builtins.md)\n"
     "  -q, --quiet         no notes on standard error\n"
     "  -h, --help          this help\n"
-    "  --version           print the version\n"
+    "  --version           print the version and the libraries it was built with\n"
     "\n"
     "exit status: 0 ok, 64 usage error, 65 syntax error, 70 runtime error or limit,\n"
     "74 input/output error.\n"
@@ -763,7 +765,7 @@ int gfx_main(int argc, char **argv)
             return EXIT_OK;
         }
         if (strcmp(argv[i], "--version") == 0) {
-            printf("gfxlab %s\n", GFX_VERSION);
+            gfx_write_version(stdout);
             return EXIT_OK;
         }
     }
