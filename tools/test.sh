@@ -6,7 +6,9 @@
 # sixel reader, screenshots), jq (reads the JSON reports), tmux (the REPL
 # and --watch on a real terminal), Xvfb with xdotool and xwininfo (the
 # --window test) and man-db (the manual pages must render without a
-# warning), installed here when missing.
+# warning), installed here when missing. The playground's test
+# (web/playground) runs once `sh web/tools/build.sh` has built the site and
+# its npm packages; without them it is skipped with the reason.
 set -eu
 . "$(dirname "$0")/setup.sh"
 need_pkgs chromium /usr/bin/chromium  tidy tidy  imagemagick identify  jq jq \
