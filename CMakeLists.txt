@@ -154,8 +154,13 @@ endif()
 
 # ---- tests ----
 enable_testing()
+if(EMSCRIPTEN) # the browser build (web/tools/build.sh): the playground's module only
+  add_subdirectory(web)
+  return()
+endif()
 add_subdirectory(tests)
 add_subdirectory(bgi)
+add_subdirectory(web playground) # the playground's browser test
 
 # ---- install rules, man pages, completion and the Debian package ----
 include(${CMAKE_SOURCE_DIR}/cmake/install.cmake)

@@ -31,6 +31,8 @@ need_pkgs() {
     # shellcheck disable=SC2086
     $SUDO apt-get install -y -qq --no-install-recommends $missing >/dev/null
 }
+# Sourced with GFX_NEED_PKGS_ONLY=1 for need_pkgs alone (web/tools/build.sh).
+if [ "${GFX_NEED_PKGS_ONLY:-0}" = 1 ]; then return 0; fi
 
 need_pkgs \
     cmake cmake  make make  gcc gcc  flex flex  bison bison  pkg-config pkg-config \
@@ -68,3 +70,7 @@ cmake -S "$GFX_ROOT" -B "$GFX_BUILD" -DCMAKE_BUILD_TYPE=${GFX_BUILD_TYPE:-RelWit
 cmake --build "$GFX_BUILD" -j "$JOBS" ${GFX_TARGETS:+--target $GFX_TARGETS} \
     -- --no-print-directory >/dev/null || \
     cmake --build "$GFX_BUILD" -j 1 ${GFX_TARGETS:+--target $GFX_TARGETS}
+# GFX_WEB=1: the browser playground too (docs/playground.md)
+if [ "${GFX_WEB:-0}" = 1 ]; then
+    sh "$GFX_ROOT/web/tools/build.sh"
+fi
