@@ -32,20 +32,18 @@ check 'grep -q "cannot open a window: no display" stderr.txt' "no display: a cle
 ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 export ASAN_OPTIONS
 
-# A display of our own, at a number unlikely to be taken (tests elsewhere
-# may run their own Xvfb), checked to answer before it is used.
-xvfb=""
-for try in 1 2 3 4 5; do
-    n=$((100 + ($$ * 7 + try * 131) % 800))
-    Xvfb :$n -screen 0 1024x768x24 -nolisten tcp 2> xvfb.log &
-    xvfb=$!
-    i=0
-    until DISPLAY=:$n timeout 5 xwininfo -root >/dev/null 2>&1 || ! kill -0 $xvfb 2>/dev/null ||
-        [ $i -gt 100 ]; do sleep 0.1; i=$((i+1)); done
-    if DISPLAY=:$n timeout 5 xwininfo -root >/dev/null 2>&1; then break; fi
-    kill $xvfb 2>/dev/null; xvfb=""
+# A display of our own: Xvfb picks a free number and writes it to
+# display.txt (-displayfd), so tests running at once never share one; it is
+# checked to answer before it is used.
+Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3> display.txt 2> xvfb.log &
+xvfb=$!
+i=0
+until [ -s display.txt ] || ! kill -0 $xvfb 2>/dev/null || [ $i -gt 200 ]; do
+    sleep 0.1; i=$((i+1))
 done
-[ -n "$xvfb" ] || { echo "FAIL: Xvfb did not start:"; cat xvfb.log; exit 1; }
+n=$(head -n 1 display.txt)
+[ -n "$n" ] && DISPLAY=:$n timeout 5 xwininfo -root >/dev/null 2>&1 ||
+    { echo "FAIL: Xvfb did not start:"; cat xvfb.log; kill $xvfb 2>/dev/null; exit 1; }
 trap 'kill $xvfb 2>/dev/null' EXIT
 DISPLAY=:$n
 export DISPLAY
