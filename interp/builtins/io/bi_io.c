@@ -5,6 +5,7 @@
  * bi_io_table. docs/lang/web.md is the user's reference. */
 #include "builtins/bi_image.h"
 #include "bi_io_priv.h"
+#include "bi_compare.h"
 #include "codec/png_io.h"
 
 #include <errno.h>
@@ -501,6 +502,14 @@ const Builtin bi_io_table[] = {
     {"psnr", bi_psnr, "a:image, b:image",
      "Peak signal-to-noise ratio of two images of the same size in dB (inf when equal)."},
     {"color_count", bi_color_count, "img:image", "The number of distinct RGBA colours."},
+    /* bi_io_compare.c */
+    {"compare", bi_compare, "a:image|str, b:image|str, " BI_COMPARE_OPTS ", diff:bool=true",
+     "How alike two images (or image files; GIFs frame by frame) are: a record of match, why, "
+     "same_size, exact, frames, pixels, changed, differing (beyond the YIQ threshold 0..1, "
+     "not matched within shift: pixels, not anti-aliasing), antialiased, shifted, ratio, mae, "
+     "mae_rgb, max_delta, psnr, ssim, ssim_min, bbox and the difference image diff; region: "
+     "[x, y, w, h], mask: or color: confine it; exact:, max_diff: (default 0), "
+     "max_diff_ratio:, max_mae:, min_psnr: and min_ssim: decide match."},
     /* bi_io_web.c */
     {"webpage", bi_webpage,
      "path:str, title:str=\"Images\", images:list, width:int?, colors:int?, dither:any?, "

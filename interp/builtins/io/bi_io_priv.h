@@ -38,6 +38,7 @@ Value bi_canvas_size(Interp *I, BiArgs *a);
 Value bi_crop_canvas(Interp *I, BiArgs *a);
 Value bi_trim_canvas(Interp *I, BiArgs *a);
 Value bi_webpage(Interp *I, BiArgs *a);
+Value bi_compare(Interp *I, BiArgs *a);   /* bi_io_compare.c */
 
 /* Free what a failed webpage() call left; io_web_free also frees I->io
  * (bi_io_free). */
