@@ -30,6 +30,7 @@ static const BiDomain domains[] = {
      bi_img_consts},
     {"Images for the web: resizing, quantizing, optimizing, web pages", bi_io_table, bi_io_consts},
     {"Animation: timelines, tweens, clips, GIF", bi_anim_table, bi_anim_consts},
+    {"Grading specs (gfxlab grade)", bi_grade_table, bi_no_consts},
     {NULL, NULL, NULL},
 };
 

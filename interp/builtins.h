@@ -126,6 +126,7 @@ extern const Builtin bi_io_table[];
 extern const BiConst bi_io_consts[];
 extern const Builtin bi_anim_table[];
 extern const BiConst bi_anim_consts[];
+extern const Builtin bi_grade_table[];   /* grade/gr_spec.c */
 
 /* {====== Helpers for builtin bodies ======} */
 

@@ -5,6 +5,7 @@
 #include "builtins/anim/bi_anim.h"
 #include "builtins.h"
 #include "diag.h"
+#include "grade/grade.h"
 #include "interp.h"
 #include "codec/png_io.h"
 
@@ -36,6 +37,8 @@ static const char usage_text[] =
     "                      no '..', no links out); default time limit 10 s\n"
     "  --report FILE       write a JSON summary of the run (status, error, outputs)\n"
     "  --frame N           render only frame N of a timeline, as a PNG\n"
+    "  --probe EXPR        after the run, evaluate EXPR (repeatable; for graders)\n"
+    "  --probe-out FILE    write the probes' values there as JSON\n"
     "  --max-steps N       stop after N steps (default 100000000)\n"
     "  --max-depth N       at most N nested calls (default 1000, at most 100000)\n"
     "  --max-time SECONDS  stop after this much wall time (default: no limit)\n"
@@ -127,6 +130,13 @@ static int parse_option(Options *o, int argc, char **argv, int *i)
         if (!next)
             return bad_usage("option %s needs a file name", a);
         o->report = next;
+    } else if (strcmp(a, "--probe") == 0 || strcmp(a, "--probe-out") == 0) {
+        if (!next || (a[7] == 0 && o->nprobes == 16))
+            return bad_usage("option %s needs a value (at most 16 probes)", a);
+        if (a[7] == 0)
+            o->probes[o->nprobes++] = next;
+        else
+            o->probe_out = next;
     } else if (strcmp(a, "-D") == 0) {
         int rc = parse_define(o, next);
         if (rc)
@@ -496,6 +506,9 @@ static int run_job(Options *o)
         o->script = "-";
         rc = run_file(I, o);
     }
+    if (o->probe_out && rc == EXIT_OK && o->script && gr_probe_write(I, o->probes, o->nprobes,
+                                                                      o->probe_out) != 0)
+        diag_plain(stderr, "cannot write '%s'", o->probe_out);
     if (o->report)
         cli_write_report(o, I, rc, interp_now() - t0);
     interp_free(I);
@@ -512,6 +525,10 @@ static void *job_thread(void *ud)
 int gfx_main(int argc, char **argv)
 {
     Options o;
+    if (argc > 1 && strcmp(argv[1], "compare") == 0)
+        return gr_compare_main(argc - 1, argv + 1);
+    if (argc > 1 && strcmp(argv[1], "grade") == 0)
+        return gr_grade_main(argc - 1, argv + 1);
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
             fputs(usage_text, stdout);

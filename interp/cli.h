@@ -31,6 +31,9 @@ typedef struct Options {
     bool list_builtins, markdown, repl, quiet, check_only, sandbox;
     const char *report;     /* --report FILE: a JSON summary of the run */
     long frame;             /* --frame N, -1 = all */
+    const char *probes[16]; /* --probe EXPR: evaluated after the run (for graders) */
+    int nprobes;
+    const char *probe_out;  /* --probe-out FILE: where their values go */
 } Options;
 
 /* The program: parse argv, run, return the exit status. */

@@ -170,6 +170,7 @@ struct Interp {
     struct BiImg *img;     /* bi_img.c: selection, fade snapshot, ... */
     struct BiAnim *anim;   /* bi_anim.c: timelines, clips, pending GIF */
     struct BiIO *io;       /* bi_io.c: web page and optimization state */
+    struct GrSpec *grade;  /* grade/gr_spec.c: the grading spec being read, else NULL */
 };
 
 /* {====== Life cycle ======} */
