@@ -86,6 +86,8 @@ typedef struct GrCheck {
     char *message;        /* fails: text the error message must contain */
     int line;             /* fails: the line it must be at (0: any) */
     Value fn;             /* GK_FN (kept reachable by the spec's global list) */
+    CmpAnim *same;        /* matches: the reference against itself, for the whole picture
+                             and each part (computed once: identical files reuse them) */
 } GrCheck;
 
 typedef struct GrTestSpec {
@@ -232,6 +234,11 @@ typedef struct GrSub {
     GrTest *tests;
     int ntests;
     bool infra_error;      /* the submission could not be run at all (G->msg copied to output) */
+    ImgAnim **decoded;     /* its images decoded once while it is checked */
+    char **decoded_names;
+    int ndecoded;
+    struct GrMemo *memo;   /* whole-picture comparisons done while it is checked */
+    int nmemo;
     char *note;            /* why, when infra_error */
 } GrSub;
 

@@ -183,24 +183,57 @@ static void t_saves(Grader *G, GrSub *s, GrTest *t, const GrCheck *c)
                       : why;
 }
 
-/* Compare the submission's file with the decoded reference. Identical
- * files (same digest) skip decoding. RS_OK or RS_ERR with why in G->msg. */
-static int compare_file(Grader *G, const ImgAnim *ref, const GrOutput *o, const char *path,
-                        const char *rsha, const CmpOpts *opts, CmpAnim *an)
+/* Compare the submission's file with the decoded reference. A file
+ * identical to the reference's (same digest) is not decoded: its figures are
+ * the reference's against itself, computed once per test and part (slot).
+ * RS_OK or RS_ERR with why in G->msg. */
+/* The submission's image at path, decoded once per submission. */
+static const ImgAnim *sub_image(Grader *G, GrSub *s, const char *path, RsCtx *ctx)
 {
+    for (int i = 0; i < s->ndecoded; i++)
+        if (strcmp(s->decoded_names[i], path) == 0)
+            return s->decoded[i];
+    ImgAnim *a = img_load_anim_file(ctx, path, NULL);
+    if (!a)
+        return NULL;
+    size_t n = (size_t)s->ndecoded + 1;
+    s->decoded = gr_realloc(G, s->decoded, sizeof *s->decoded * n);
+    s->decoded_names = gr_realloc(G, s->decoded_names, sizeof *s->decoded_names * n);
+    s->decoded[s->ndecoded] = a;
+    s->decoded_names[s->ndecoded++] = gr_strdup(G, path);
+    return a;
+}
+
+static int compare_file(Grader *G, GrSub *sub, const GrCheck *cc, int slot, const ImgAnim *ref,
+                        const GrOutput *o, const char *path, const char *rsha,
+                        const CmpOpts *opts, CmpAnim *an)
+{
+    GrCheck *c = (GrCheck *)cc;   /* the cache only */
     RsCtx ctx;
     rs_ctx_init(&ctx);
-    int rc = o->sha256[0] && strcmp(o->sha256, rsha) == 0
-                 ? cmp_anims(&ctx, ref, ref, opts, an)
-                 : cmp_anim_file(&ctx, ref, path, opts, an);
-    if (rc != RS_OK)
+    bool same = o->sha256[0] && strcmp(o->sha256, rsha) == 0;
+    if (same && c->same && c->same[slot].frames_a > 0) {
+        *an = c->same[slot];
+        return RS_OK;
+    }
+    const ImgAnim *b = same ? ref : sub_image(G, sub, path, &ctx);
+    int rc = b ? cmp_anims(&ctx, ref, b, opts, an) : RS_ERR;
+    if (rc != RS_OK) {
         snprintf(G->msg, sizeof G->msg, "%s", ctx.err);
-    return rc;
+        return rc;
+    }
+    if (same) {
+        if (!c->same)
+            c->same = gr_alloc(G, sizeof *c->same * (size_t)(c->nparts + 1));
+        c->same[slot] = *an;
+        c->same[slot].total.diff = NULL;
+    }
+    return RS_OK;
 }
 
 /* Partial credit: the share of parts that pass. */
-static double score_parts(Grader *G, const GrCheck *c, const ImgAnim *ref, const GrOutput *o,
-                          const char *path, const char *rsha, char **detail)
+static double score_parts(Grader *G, GrSub *sub, const GrCheck *c, const ImgAnim *ref,
+                          const GrOutput *o, const char *path, const char *rsha, char **detail)
 {
     int good = 0;
     RsCtx ctx0;
@@ -220,7 +253,7 @@ static double score_parts(Grader *G, const GrCheck *c, const ImgAnim *ref, const
         }
         CmpAnim an;
         char why[160] = "ok";
-        bool ok = compare_file(G, ref, o, path, rsha, &po, &an) == RS_OK &&
+        bool ok = compare_file(G, sub, c, i + 1, ref, o, path, rsha, &po, &an) == RS_OK &&
                   cmp_passes(&an, &c->l, why, sizeof why);
         if (!ok && why[0] == 0)
             snprintf(why, sizeof why, "%.150s", G->msg);
@@ -238,20 +271,28 @@ static double score_parts(Grader *G, const GrCheck *c, const ImgAnim *ref, const
 /* Keep the files an image test shows: the submission's output and the
  * difference image, in the submission's results folder. */
 static void keep_files(Grader *G, GrSub *s, GrTest *t, const GrCheck *c, const char *path,
-                       CmpAnim *an)
+                       CmpAnim *an, const char *diff_done)
 {
     char *dir = gr_sub_dir(G, s);
     if (!dir)
         return;
     t->sub_file = flat_name(G, "", c->name);
     char *to = gr_printf(G, "%s/%s", dir, t->sub_file);
-    copy_to(G, path, to);
+    if (access(to, F_OK) != 0)
+        copy_to(G, path, to);
     free(to);
     char *flat = flat_name(G, "", c->ref_name ? c->ref_name : c->name);
     t->ref_file = gr_printf(G, "../reference/%s", flat);
     free(flat);
+    if (diff_done) {
+        t->diff_file = gr_strdup(G, diff_done);
+        free(dir);
+        return;
+    }
     if (an->total.diff && !an->total.exact) {
-        t->diff_file = flat_name(G, "diff-", c->name);
+        char *prefix = gr_printf(G, "diff%s-", t->number);
+        t->diff_file = flat_name(G, prefix, c->name);
+        free(prefix);
         char *dot = strrchr(t->diff_file, '.');
         if (dot && strcmp(dot, ".png") != 0) {
             char *png = gr_printf(G, "%.*s.png", (int)(dot - t->diff_file), t->diff_file);
@@ -283,6 +324,51 @@ static char *figures_json(Grader *G, const CmpAnim *an, const CmpLimits *l)
     return buf;
 }
 
+/* A whole-picture comparison already done for this submission: tests that
+ * compare the same output under the same options share it (and its files). */
+typedef struct GrMemo {
+    char *path, *rname;
+    CmpOpts o;
+    CmpAnim an;            /* without its difference image */
+    char *diff_file;
+} GrMemo;
+
+static GrMemo *memo_find(GrSub *s, const char *path, const char *rname, const CmpOpts *o)
+{
+    for (int i = 0; i < s->nmemo; i++) {
+        GrMemo *m = &s->memo[i];
+        if (strcmp(m->path, path) == 0 && strcmp(m->rname, rname) == 0 &&
+            memcmp(&m->o, o, sizeof *o) == 0)
+            return m;
+    }
+    return NULL;
+}
+
+static void memo_add(Grader *G, GrSub *s, const char *path, const char *rname, const CmpOpts *o,
+                     const CmpAnim *an, const char *diff_file)
+{
+    s->memo = gr_realloc(G, s->memo, sizeof *s->memo * (size_t)(s->nmemo + 1));
+    GrMemo *m = &s->memo[s->nmemo++];
+    m->path = gr_strdup(G, path);
+    m->rname = gr_strdup(G, rname);
+    m->o = *o;
+    m->an = *an;
+    m->an.total.diff = NULL;
+    m->diff_file = gr_strdup(G, diff_file);
+}
+
+static void memo_free(GrSub *s)
+{
+    for (int i = 0; i < s->nmemo; i++) {
+        free(s->memo[i].path);
+        free(s->memo[i].rname);
+        free(s->memo[i].diff_file);
+    }
+    free(s->memo);
+    s->memo = NULL;
+    s->nmemo = 0;
+}
+
 static void t_matches(Grader *G, GrSub *s, GrTest *t, const GrCheck *c)
 {
     char *why = NULL;
@@ -305,7 +391,10 @@ static void t_matches(Grader *G, GrSub *s, GrTest *t, const GrCheck *c)
     opts.want_ssim = true;
     opts.want_diff = G->out_dir != NULL;
     CmpAnim an;
-    if (compare_file(G, ref, o, path, rsha, &opts, &an) != RS_OK) {
+    GrMemo *memo = memo_find(s, path, rname, &opts);
+    if (memo)
+        an = memo->an;
+    else if (compare_file(G, s, c, 0, ref, o, path, rsha, &opts, &an) != RS_OK) {
         t->status = GR_FAIL;
         t->output = gr_printf(G, "cannot compare %s: %s", c->name, G->msg);
         free(path);
@@ -317,7 +406,7 @@ static void t_matches(Grader *G, GrSub *s, GrTest *t, const GrCheck *c)
     double frac;
     if (c->nparts) {
         char *detail;
-        frac = score_parts(G, c, ref, o, path, rsha, &detail);
+        frac = score_parts(G, s, c, ref, o, path, rsha, &detail);
         t->output = gr_printf(G, "%s (%s)", detail, line);
         free(detail);
     } else {
@@ -327,7 +416,9 @@ static void t_matches(Grader *G, GrSub *s, GrTest *t, const GrCheck *c)
     }
     t->score = t->max * frac;
     t->status = frac >= 1 ? GR_PASS : GR_FAIL;
-    keep_files(G, s, t, c, path, &an);
+    keep_files(G, s, t, c, path, &an, memo ? memo->diff_file : NULL);
+    if (!memo)
+        memo_add(G, s, path, rname, &opts, &an, t->diff_file);
     RsCtx ctx0;
     rs_ctx_init(&ctx0);
     cmp_anim_free(&ctx0, &an);
@@ -574,4 +665,14 @@ void gr_check_sub(Grader *G, GrSub *s)
     }
     if (!s->infra_error)
         source_line(G, s);
+    RsCtx ctx;
+    rs_ctx_init(&ctx);
+    for (int i = 0; i < s->ndecoded; i++) {
+        img_anim_free(&ctx, s->decoded[i]);
+        free(s->decoded_names[i]);
+    }
+    free(s->decoded);
+    free(s->decoded_names);
+    s->decoded = NULL, s->decoded_names = NULL, s->ndecoded = 0;
+    memo_free(s);
 }

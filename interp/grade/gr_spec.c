@@ -31,6 +31,7 @@ static void check_free_data(GrCheck *c)
     free(c->status);
     free(c->message);
     free(c->parts);
+    free(c->same);
     if (c->mask) {
         RsCtx ctx;
         rs_ctx_init(&ctx);
@@ -295,6 +296,7 @@ static void copy_check(GrSpec *sp, GrCheck *to, const GrCheck *c)
     to->expect = gr_strdup(G, c->expect);
     to->status = gr_strdup(G, c->status);
     to->message = gr_strdup(G, c->message);
+    to->same = NULL;
     if (c->nparts) {
         to->parts = gr_alloc(G, sizeof *to->parts * (size_t)c->nparts);
         memcpy(to->parts, c->parts, sizeof *to->parts * (size_t)c->nparts);

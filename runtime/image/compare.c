@@ -149,6 +149,16 @@ typedef struct Pass {
     uint64_t sq_sum[4];
     int cx0, cy0, cx1, cy1;/* bounding box of changed pixels (inclusive), cx0 > cx1 if none */
     CmpResult *r;
+    /* colour mode: whether a pixel value has the colour, remembered by value
+     * (pictures hold few distinct values) */
+    uint32_t ckey[64];
+    uint8_t cval[64];      /* 0 unknown, 1 no, 2 yes */
+    /* the difference image's red and yellow pixels, painted after the pass
+     * (only when something differs): index * 2 + (1 for anti-aliased) */
+    RsCtx *ctx;
+    uint64_t *marks;
+    size_t nmarks, cap_marks;
+    bool oom;
 } Pass;
 
 static const uint8_t RED[4] = {255, 0, 0, 255}, YELLOW[4] = {255, 255, 0, 255};
@@ -161,16 +171,23 @@ static bool masked_in(const Pass *s, int x, int y)
     return m[3] != 0 && (m[0] | m[1] | m[2]) != 0;
 }
 
-static bool has_color(const Pass *s, const uint8_t *p)
+static bool has_color(Pass *s, const uint8_t *p)
 {
-    if (word_at(p) == s->color)
+    uint32_t w = word_at(p);
+    if (w == s->color)
         return true;
-    return fabs(cmp_yiq_delta(p, s->o->color)) <= s->maxd;
+    unsigned k = (w * 2654435761u) >> 26;
+    if (s->cval[k] && s->ckey[k] == w)
+        return s->cval[k] == 2;
+    bool in = fabs(cmp_yiq_delta(p, s->o->color)) <= s->maxd;
+    s->ckey[k] = w;
+    s->cval[k] = in ? 2 : 1;
+    return in;
 }
 
 /* Some pixel of `in` within the shift of (x, y) matches p (colour mode: has
  * the colour). */
-static bool match_near(const Pass *s, const uint8_t *p, const RsImage *in, int x, int y)
+static bool match_near(Pass *s, const uint8_t *p, const RsImage *in, int x, int y)
 {
     int n = s->o->shift;
     int ya = y - n < 0 ? 0 : y - n, yb = y + n >= in->h ? in->h - 1 : y + n;
@@ -184,10 +201,16 @@ static bool match_near(const Pass *s, const uint8_t *p, const RsImage *in, int x
     return false;
 }
 
-static void paint(Pass *s, int x, int y, const uint8_t *rgba)
+static void paint(Pass *s, int x, int y, bool aa)
 {
-    if (s->r->diff)
-        memcpy(rs_px(s->r->diff, x, y), rgba, 4);
+    if (!s->o->want_diff || s->oom)
+        return;
+    if (s->nmarks == s->cap_marks &&
+        rs_grow(s->ctx, (void **)&s->marks, &s->cap_marks, s->nmarks + 1, sizeof *s->marks) != RS_OK) {
+        s->oom = true;
+        return;
+    }
+    s->marks[s->nmarks++] = ((uint64_t)y * (uint64_t)s->a->w + (uint64_t)x) * 2 + aa;
 }
 
 static void count_diff(Pass *s, int x, int y)
@@ -203,7 +226,7 @@ static void count_diff(Pass *s, int x, int y)
         if (y + 1 > y1) y1 = y + 1;
         r->bw = x1 - r->bx, r->bh = y1 - r->by;
     }
-    paint(s, x, y, RED);
+    paint(s, x, y, false);
 }
 
 static void add_error(Pass *s, const uint8_t *p, const uint8_t *q, int x, int y)
@@ -234,7 +257,7 @@ static void judge_pixel(Pass *s, int x, int y, const uint8_t *p, const uint8_t *
     }
     if (!s->o->include_aa && (antialiased(s->a, x, y, s->b) || antialiased(s->b, x, y, s->a))) {
         s->r->antialiased++;
-        paint(s, x, y, YELLOW);
+        paint(s, x, y, true);
         return;
     }
     count_diff(s, x, y);
@@ -257,25 +280,64 @@ static void judge_shape(Pass *s, int x, int y, const uint8_t *p, const uint8_t *
     count_diff(s, x, y);
 }
 
+/* A row in colour mode. Pictures come in runs of equal pixels, so the
+ * colour test of the last value is reused; a row equal in both images only
+ * counts its pixels of the colour. */
+static void shape_row(Pass *s, int y, const uint8_t *pa, const uint8_t *pb, bool same)
+{
+    uint32_t lw = 0, lq = 0;
+    bool lin = false, lqin = false, have = false, haveq = false;
+    if (same && !s->o->mask) {
+        for (int x = s->x0; x < s->x1;) {
+            uint32_t w = word_at(pa + 4 * x);
+            int run = x + 1;
+            while (run < s->x1 && word_at(pa + 4 * run) == w)
+                run++;
+            if (has_color(s, pa + 4 * x))
+                s->r->pixels += run - x;
+            x = run;
+        }
+        return;
+    }
+    for (int x = s->x0; x < s->x1; x++) {
+        const uint8_t *p = pa + 4 * x, *q = pb + 4 * x;
+        uint32_t w = word_at(p), v = word_at(q);
+        if (!have || w != lw)
+            lw = w, lin = has_color(s, p), have = true;
+        if (s->o->mask && !masked_in(s, x, y))
+            continue;
+        if (same) {
+            s->r->pixels += lin;
+            continue;
+        }
+        bool ib = lin;
+        if (v != w) {
+            if (!haveq || v != lq)
+                lq = v, lqin = has_color(s, q), haveq = true;
+            ib = lqin;
+        }
+        if (lin || ib)
+            judge_shape(s, x, y, p, q, lin, ib);
+    }
+}
+
 static void pass_row(Pass *s, int y)
 {
     const uint8_t *pa = rs_px(s->a, 0, y), *pb = rs_px(s->b, 0, y);
-    bool plain = !s->o->mask && !s->o->has_color;
     size_t off = (size_t)s->x0 * 4, len = (size_t)(s->x1 - s->x0) * 4;
-    if (plain && memcmp(pa + off, pb + off, len) == 0) {
+    bool same = memcmp(pa + off, pb + off, len) == 0;
+    if (s->o->has_color) {
+        shape_row(s, y, pa, pb, same);
+        return;
+    }
+    if (same && !s->o->mask) {
         s->r->pixels += s->x1 - s->x0;
         return;
     }
     for (int x = s->x0; x < s->x1; x++) {
         const uint8_t *p = pa + 4 * x, *q = pb + 4 * x;
-        if (!masked_in(s, x, y))
+        if (s->o->mask && !masked_in(s, x, y))
             continue;
-        if (s->o->has_color) {
-            bool ia = has_color(s, p), ib = word_at(p) == word_at(q) ? ia : has_color(s, q);
-            if (ia || ib)
-                judge_shape(s, x, y, p, q, ia, ib);
-            continue;
-        }
         s->r->pixels++;
         if (word_at(p) != word_at(q))
             judge_pixel(s, x, y, p, q);
@@ -284,7 +346,8 @@ static void pass_row(Pass *s, int y)
 
 /* {====== The difference image ======} */
 
-/* A gray copy of a faded to a tenth (pixelmatch's alpha 0.1). */
+/* A gray copy of a faded to a tenth (pixelmatch's alpha 0.1), differing
+ * pixels red, anti-aliased ones yellow. */
 static RsImage *faded_copy(RsCtx *ctx, const RsImage *a)
 {
     RsImage *d = rs_image_new(ctx, a->w, a->h, NULL);
@@ -293,11 +356,19 @@ static RsImage *faded_copy(RsCtx *ctx, const RsImage *a)
     for (int y = 0; y < a->h; y++) {
         const uint8_t *p = rs_px(a, 0, y);
         uint8_t *o = rs_px(d, 0, y);
+        uint32_t last = 0, grey = 0;
+        bool have = false;
         for (int x = 0; x < a->w; x++, p += 4, o += 4) {
-            double v = 255.0 + (luma_y(p[0], p[1], p[2]) - 255.0) * (0.1 * p[3] / 255.0);
-            int g = (int)floor(v + 0.5);
-            o[0] = o[1] = o[2] = (uint8_t)(g < 0 ? 0 : g > 255 ? 255 : g);
-            o[3] = 255;
+            uint32_t w = word_at(p);
+            if (!have || w != last) {   /* runs of one colour are common */
+                double v = 255.0 + (luma_y(p[0], p[1], p[2]) - 255.0) * (0.1 * p[3] / 255.0);
+                int g = (int)floor(v + 0.5);
+                uint8_t c = (uint8_t)(g < 0 ? 0 : g > 255 ? 255 : g);
+                const uint8_t px[4] = {c, c, c, 255};
+                grey = word_at(px);
+                last = w, have = true;
+            }
+            memcpy(o, &grey, 4);
         }
     }
     return d;
@@ -334,7 +405,7 @@ static double pixel_luma(const uint8_t *p)
 }
 
 /* Whether a window centre takes part (mask and colour confine it). */
-static bool centre_in(const Pass *s, int x, int y)
+static bool centre_in(Pass *s, int x, int y)
 {
     if (!masked_in(s, x, y))
         return false;
@@ -343,7 +414,7 @@ static bool centre_in(const Pass *s, int x, int y)
 
 /* The five horizontally filtered quantities of input row y for centres
  * cx0..cx1: mean of a, of b, of a^2, of b^2, of ab. */
-static void ssim_hrow(const Pass *s, const Ssim *w, int y, int cx0, int cx1, double *row,
+static void ssim_hrow(Pass *s, const Ssim *w, int y, int cx0, int cx1, double *row,
                       double *la, double *lb)
 {
     int n = cx1 - cx0 + 1, in0 = cx0 - w->r, nin = n + 2 * w->r;
@@ -373,7 +444,7 @@ static double ssim_value(const double *m)
 
 /* SSIM over the centres whose windows touch a changed pixel; every other
  * window sees equal pixels and scores exactly 1. */
-static int ssim_run(RsCtx *ctx, const Pass *s, CmpResult *r)
+static int ssim_run(RsCtx *ctx, Pass *s, CmpResult *r)
 {
     Ssim w;
     ssim_setup(&w, s);
@@ -434,9 +505,11 @@ static bool any_alpha(const Pass *s)
 {
     for (int y = s->y0; y < s->y1; y++) {
         const uint8_t *p = rs_px(s->a, s->x0, y), *q = rs_px(s->b, s->x0, y);
-        for (int x = s->x0; x < s->x1; x++, p += 4, q += 4)
-            if ((p[3] & q[3]) != 255)
-                return true;
+        uint8_t all = 255;
+        for (int x = s->x0; x < s->x1; x++)
+            all &= (uint8_t)(p[4 * x + 3] & q[4 * x + 3]);
+        if (all != 255)
+            return true;
     }
     return false;
 }
@@ -499,17 +572,26 @@ int cmp_images(RsCtx *ctx, const RsImage *a, const RsImage *b, const CmpOpts *o,
     r->same_size = true;
     if (check_opts(ctx, a, o) != RS_OK)
         return RS_ERR;
-    Pass s = {.a = a, .b = b, .o = o, .r = r, .maxd = 35215.0 * o->threshold * o->threshold};
+    Pass s = {.a = a, .b = b, .o = o, .r = r, .maxd = 35215.0 * o->threshold * o->threshold,
+              .ctx = ctx};
     s.color = word_at(o->color);
     s.cx0 = s.cy0 = 1 << 30, s.cx1 = s.cy1 = -1;
     set_rect(&s, a, o);
-    if (o->want_diff && !(r->diff = faded_copy(ctx, a)))
-        return RS_ERR;
     for (int y = s.y0; y < s.y1; y++) {
         pass_row(&s, y);
         if (rs_tick(ctx, (uint64_t)(s.x1 - s.x0)) != RS_OK)
             goto stop;
     }
+    if (o->want_diff && r->changed > 0 && !s.oom && (r->diff = faded_copy(ctx, a))) {
+        for (size_t i = 0; i < s.nmarks; i++) {
+            uint64_t k = s.marks[i] / 2;
+            memcpy(rs_px(r->diff, (int)(k % (uint64_t)a->w), (int)(k / (uint64_t)a->w)),
+                   s.marks[i] & 1 ? YELLOW : RED, 4);
+        }
+    }
+    rs_free(ctx, s.marks);
+    if (o->want_diff && r->changed > 0 && !r->diff)
+        return rs_fail(ctx, "out of memory");
     finish_errors(&s, r);
     if (o->want_ssim && r->changed > 0 && s.x1 > s.x0 && s.y1 > s.y0) {
         int rc = ssim_run(ctx, &s, r);
@@ -521,8 +603,7 @@ int cmp_images(RsCtx *ctx, const RsImage *a, const RsImage *b, const CmpOpts *o,
     }
     return RS_OK;
 stop:
-    rs_image_free(ctx, r->diff);
-    r->diff = NULL;
+    rs_free(ctx, s.marks);
     return RS_STOP;
 }
 

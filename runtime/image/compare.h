@@ -40,7 +40,8 @@
  * the place or within `shift`). The three combine.
  *
  * The difference image (optional) is the size of A: differing pixels red,
- * anti-aliased ones yellow, every other pixel a faded gray copy of A.
+ * anti-aliased ones yellow, every other pixel a faded gray copy of A. It is
+ * made only when some pixel changed (identical images have none).
  *
  * Speed: pixels equal in both images are settled by one word compare; the
  * colour maths, the shift search, the anti-aliasing test and SSIM run only
@@ -65,7 +66,7 @@ typedef struct CmpOpts {
     bool has_color;        /* compare only the shapes of this colour */
     uint8_t color[4];      /* RGBA */
     bool want_ssim;        /* compute ssim and ssim_min (else they are left at 1) */
-    bool want_diff;        /* make the difference image */
+    bool want_diff;        /* make the difference image (when something changed) */
 } CmpOpts;
 
 #define CMP_MAX_SHIFT 16
