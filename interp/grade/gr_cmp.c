@@ -29,7 +29,8 @@ static const char compare_usage[] =
     "  --color COLOR      compare only the shapes of this colour (#rrggbb or a BGI name)\n"
     "when they match (all that are given must hold):\n"
     "  --exact            every pixel identical\n"
-    "  --max-diff N       at most N differing pixels (default 0)\n"
+    "  --max-diff N       at most N differing pixels (default 0 when no other limit\n"
+    "                     is given)\n"
     "  --max-diff-ratio R at most this fraction of the pixels differing\n"
     "  --max-mae X        mean absolute error over R, G, B (0..255) at most X\n"
     "  --min-psnr DB      PSNR at least DB\n"
@@ -297,6 +298,7 @@ static int parse_cli(CmpCli *c, int argc, char **argv)
     memset(c, 0, sizeof *c);
     cmp_opts_init(&c->o);
     cmp_limits_init(&c->l);
+    bool max_diff_given = false;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         bool handled;
@@ -304,6 +306,7 @@ static int parse_cli(CmpCli *c, int argc, char **argv)
         if (handled)
             continue;
         if (takes_value(a)) {
+            max_diff_given = max_diff_given || strcmp(a, "--max-diff") == 0;
             int rc = value_option(c, a, i + 1 < argc ? argv[i + 1] : NULL);
             if (rc)
                 return rc;
@@ -320,6 +323,10 @@ static int parse_cli(CmpCli *c, int argc, char **argv)
     }
     if (!c->b)
         return usage_error("give two images to compare%s", "");
+    /* no differing pixel is the verdict only when no other limit is given */
+    if (!max_diff_given && (c->l.exact || c->l.max_diff_ratio >= 0 || c->l.max_mae >= 0 ||
+                            c->l.min_psnr >= 0 || c->l.min_ssim >= 0))
+        c->l.max_diff = -1;
     return 0;
 }
 

@@ -190,6 +190,10 @@ static int parse_args(Grader *G, int argc, char **argv)
             if (rc)
                 return rc;
             i++;
+        } else if (strncmp(a, "-j", 2) == 0 && a[2]) {
+            int rc = value_option(G, "-j", a + 2);
+            if (rc)
+                return rc;
         } else if (strcmp(a, "--merge") == 0) {
             G->merge = true;
         } else if (strcmp(a, "--keep") == 0) {

@@ -23,7 +23,8 @@ enum { BI_COMPARE_NOPTS = 13 };
 
 /* Read the options at parameters first .. first+12 into *o and *l (raises
  * on bad values: a threshold outside 0..1, a region that is not [x, y, w,
- * h], a negative limit). */
+ * h], a negative limit). max_diff is 0 unless another limit is given, then
+ * it applies only when given too. */
 void bi_compare_args(Interp *I, BiArgs *a, int first, CmpOpts *o, CmpLimits *l);
 
 /* The figures of a comparison as a record: match, why, same_size, exact,

@@ -63,6 +63,11 @@ void bi_compare_args(Interp *I, BiArgs *a, int f, CmpOpts *o, CmpLimits *l)
     l->min_psnr = limit_arg(I, a, f + 10, -1);
     l->min_ssim = limit_arg(I, a, f + 11, -1);
     l->delays = bi_bool(a, f + 12);
+    /* no differing pixel is the verdict only when no other limit is given */
+    bool other = l->exact || l->max_diff_ratio >= 0 || l->max_mae >= 0 || l->min_psnr >= 0 ||
+                 l->min_ssim >= 0;
+    if (other && !a->given[f + 7])
+        l->max_diff = -1;
     if (l->min_ssim > 1)
         bi_arg_error(I, a, f + 11, "SSIM is at most 1, got %g", l->min_ssim);
 }
