@@ -25,6 +25,8 @@ static const char usage_text[] =
     "usage: gfxlab [options] FILE      run a script (FILE - reads standard input)\n"
     "       gfxlab [options] -e CODE   run CODE\n"
     "       gfxlab                     interactive prompt (REPL)\n"
+    "       gfxlab compare A B [...]   how alike two images are (gfxlab compare --help)\n"
+    "       gfxlab grade SPEC SUB...   grade submissions (gfxlab grade --help)\n"
     "\n"
     "options:\n"
     "  -o, --out DIR       write output files to DIR (created if missing; default: .)\n"

@@ -2,10 +2,12 @@
 # test.sh: install what is missing, build, and run the whole test suite
 # (unit tests, language tests, CLI tests, examples) with ctest.
 # Besides the build's packages the tests use headless Chromium (the web
-# page test), tidy (HTML5 validation) and ImageMagick (an independent GIF
-# reader), installed here when missing.
+# page and grading report tests), tidy (HTML5 validation), ImageMagick (an
+# independent GIF reader), GNU parallel (grading shards), xmllint (JUnit
+# XML) and python3 (JSON checks), installed here when missing.
 set -eu
 . "$(dirname "$0")/setup.sh"
-need_pkgs chromium /usr/bin/chromium  tidy tidy  imagemagick identify
+need_pkgs chromium /usr/bin/chromium  tidy tidy  imagemagick identify \
+    parallel parallel  libxml2-utils xmllint  python3 python3
 cd "$GFX_BUILD"
 ctest --output-on-failure -j "$JOBS" "$@"

@@ -369,6 +369,13 @@ static bool drain(Grader *G, int *fd, char **text, size_t *len, size_t keep, siz
     }
 }
 
+/* Printed bytes past which a run is stopped: 64 times what is kept, at
+ * least 64 MiB. */
+static double stdout_hard(const GrLimits *l)
+{
+    return l->stdout_bytes * 64.0 > 64.0 * 1048576 ? l->stdout_bytes * 64.0 : 64.0 * 1048576;
+}
+
 bool gr_run_pump(Grader *G, GrRun *r)
 {
     size_t keep = (size_t)G->spec.lim.stdout_bytes;
@@ -377,8 +384,7 @@ bool gr_run_pump(Grader *G, GrRun *r)
     if (r->fd_err >= 0)
         drain(G, &r->fd_err, &r->err_text, &r->err_len, ERR_KEEP, NULL);
     /* printing far past what is kept only wastes the machine: stop it */
-    double hard = keep * 64.0 > 64.0 * 1048576 ? keep * 64.0 : 64.0 * 1048576;
-    if ((double)r->out_total > hard)
+    if ((double)r->out_total > stdout_hard(&G->spec.lim))
         kill_run(r, "stdout_bytes");
     if (gr_now() - r->started > wall_net(&G->spec.lim) + 5)
         kill_run(r, "wall_time");
@@ -649,9 +655,10 @@ static void from_wait(Grader *G, GrRun *r, bool have_report)
     char msg[200];
     if (r->killed) {
         if (strcmp(r->kill_limit, "stdout_bytes") == 0)
+            r->out_total = (size_t)stdout_hard(&G->spec.lim) + 1;   /* not when it was seen */
+        if (strcmp(r->kill_limit, "stdout_bytes") == 0)
             snprintf(msg, sizeof msg, "printed more than %.0f bytes; stopped",
-                     64.0 * G->spec.lim.stdout_bytes > 64.0 * 1048576 ? 64.0 * G->spec.lim.stdout_bytes
-                                                                  : 64.0 * 1048576);
+                     stdout_hard(&G->spec.lim));
         else
             snprintf(msg, sizeof msg, "still running after %g seconds; stopped",
                      wall_net(&G->spec.lim) + 5);
