@@ -369,56 +369,66 @@ static void memo_free(GrSub *s)
     s->nmemo = 0;
 }
 
+/* The whole-picture comparison of a test: shared with earlier tests of the
+ * same file under the same options. RS_OK, or RS_ERR with why in G->msg. */
+static CmpOpts whole_opts(Grader *G, const GrCheck *c)
+{
+    CmpOpts opts = c->o;
+    opts.want_ssim = true;
+    opts.want_diff = G->out_dir != NULL;
+    return opts;
+}
+
+static int whole_picture(Grader *G, GrSub *s, const GrCheck *c, const ImgAnim *ref,
+                         const GrOutput *o, const char *path, CmpAnim *an, GrMemo **memo)
+{
+    const char *rname = c->ref_name ? c->ref_name : c->name;
+    CmpOpts opts = whole_opts(G, c);
+    *memo = memo_find(s, path, rname, &opts);
+    if (*memo) {
+        *an = (*memo)->an;
+        return RS_OK;
+    }
+    return compare_file(G, s, c, 0, ref, o, path, ref_sha(G, rname), &opts, an);
+}
+
 static void t_matches(Grader *G, GrSub *s, GrTest *t, const GrCheck *c)
 {
     char *why = NULL;
     const GrOutput *o = named_output(G, s, c, &why);
-    if (!o) {
-        t->status = run_ok(s) ? GR_FAIL : GR_ERROR;
-        t->output = why;
-        return;
-    }
     const char *rname = c->ref_name ? c->ref_name : c->name;
-    const ImgAnim *ref = gr_ref_image(G, rname);
-    if (!ref) {
-        t->status = GR_ERROR;
-        t->output = gr_strdup(G, G->msg);
+    const ImgAnim *ref = o ? gr_ref_image(G, rname) : NULL;
+    if (!o || !ref) {
+        t->status = !o && run_ok(s) ? GR_FAIL : GR_ERROR;
+        t->output = o ? gr_strdup(G, G->msg) : why;
         return;
     }
     char *path = gr_run_out_path(G, &s->run, o->path);
-    const char *rsha = ref_sha(G, rname);
-    CmpOpts opts = c->o;
-    opts.want_ssim = true;
-    opts.want_diff = G->out_dir != NULL;
     CmpAnim an;
-    GrMemo *memo = memo_find(s, path, rname, &opts);
-    if (memo)
-        an = memo->an;
-    else if (compare_file(G, s, c, 0, ref, o, path, rsha, &opts, &an) != RS_OK) {
+    GrMemo *memo;
+    if (whole_picture(G, s, c, ref, o, path, &an, &memo) != RS_OK) {
         t->status = GR_FAIL;
         t->output = gr_printf(G, "cannot compare %s: %s", c->name, G->msg);
         free(path);
         return;
     }
     t->figures = figures_json(G, &an, &c->l);
-    char line[512], verdict[160];
+    char line[512], verdict[160], *detail = NULL;
     gr_cmp_summary(line, sizeof line, &an);
-    double frac;
-    if (c->nparts) {
-        char *detail;
-        frac = score_parts(G, s, c, ref, o, path, rsha, &detail);
+    double frac = c->nparts ? score_parts(G, s, c, ref, o, path, ref_sha(G, rname), &detail)
+                            : cmp_passes(&an, &c->l, verdict, sizeof verdict);
+    if (c->nparts)
         t->output = gr_printf(G, "%s (%s)", detail, line);
-        free(detail);
-    } else {
-        frac = cmp_passes(&an, &c->l, verdict, sizeof verdict);
-        t->output = frac ? gr_printf(G, "matches: %s", line)
-                         : gr_printf(G, "%s: %s", verdict, line);
-    }
+    else
+        t->output = frac ? gr_printf(G, "matches: %s", line) : gr_printf(G, "%s: %s", verdict, line);
+    free(detail);
     t->score = t->max * frac;
     t->status = frac >= 1 ? GR_PASS : GR_FAIL;
     keep_files(G, s, t, c, path, &an, memo ? memo->diff_file : NULL);
-    if (!memo)
+    if (!memo) {
+        CmpOpts opts = whole_opts(G, c);
         memo_add(G, s, path, rname, &opts, &an, t->diff_file);
+    }
     RsCtx ctx0;
     rs_ctx_init(&ctx0);
     cmp_anim_free(&ctx0, &an);

@@ -442,25 +442,61 @@ static double ssim_value(const double *m)
     return ((2 * ua * ub + c1) * (2 * cov + c2)) / ((ua * ua + ub * ub + c1) * (va + vb + c2));
 }
 
+/* The running SSIM sums. */
+typedef struct SsimSum {
+    int64_t near;          /* windows computed */
+    double sum, lo;
+} SsimSum;
+
+/* The windows of one row of centres cy, cx0.. (n of them); the ring buf
+ * holds the horizontally filtered rows, k = 2r + 1 of them. */
+static void ssim_centres(Pass *s, const Ssim *w, const double *buf, int n, int cx0, int cy0,
+                         int cy, bool plain, SsimSum *acc)
+{
+    int k = 2 * w->r + 1;
+    for (int i = 0; i < n; i++) {
+        if (!plain && !centre_in(s, cx0 + i, cy))
+            continue;
+        double m[5] = {0, 0, 0, 0, 0};
+        for (int t = 0; t < k; t++) {
+            const double *row = buf + (size_t)5 * n * ((cy + t - cy0) % k);
+            for (int q = 0; q < 5; q++)
+                m[q] += w->g[t] * row[q * n + i];
+        }
+        double v = ssim_value(m);
+        acc->sum += v;
+        acc->near++;
+        if (v < acc->lo)
+            acc->lo = v;
+    }
+}
+
+/* The centres that take part (mask and colour confine them). */
+static int64_t ssim_total(Pass *s, const Ssim *w, bool plain)
+{
+    if (plain)
+        return (int64_t)(w->x1 - w->x0 + 1) * (w->y1 - w->y0 + 1);
+    int64_t total = 0;
+    for (int y = w->y0; y <= w->y1; y++)
+        for (int x = w->x0; x <= w->x1; x++)
+            total += centre_in(s, x, y);
+    return total;
+}
+
 /* SSIM over the centres whose windows touch a changed pixel; every other
  * window sees equal pixels and scores exactly 1. */
 static int ssim_run(RsCtx *ctx, Pass *s, CmpResult *r)
 {
     Ssim w;
     ssim_setup(&w, s);
-    int64_t total = 0, near = 0;
-    double sum = 0, lo = 1;
+    bool plain = !s->o->mask && !s->o->has_color;
+    int64_t total = ssim_total(s, &w, plain);
+    SsimSum acc = {0, 0, 1};
     int cx0 = s->cx0 - w.r, cx1 = s->cx1 + w.r, cy0 = s->cy0 - w.r, cy1 = s->cy1 + w.r;
     if (cx0 < w.x0) cx0 = w.x0;
     if (cy0 < w.y0) cy0 = w.y0;
     if (cx1 > w.x1) cx1 = w.x1;
     if (cy1 > w.y1) cy1 = w.y1;
-    bool plain = !s->o->mask && !s->o->has_color;
-    for (int y = w.y0; y <= w.y1 && !plain; y++)
-        for (int x = w.x0; x <= w.x1; x++)
-            total += centre_in(s, x, y);
-    if (plain)
-        total = (int64_t)(w.x1 - w.x0 + 1) * (w.y1 - w.y0 + 1);
     if (cx0 <= cx1 && cy0 <= cy1) {
         int n = cx1 - cx0 + 1, k = 2 * w.r + 1, nin = n + 2 * w.r;
         double *buf = rs_malloc(ctx, sizeof(double) * ((size_t)5 * n * k + 2 * (size_t)nin));
@@ -469,24 +505,8 @@ static int ssim_run(RsCtx *ctx, Pass *s, CmpResult *r)
         double *la = buf + (size_t)5 * n * k, *lb = la + nin;
         for (int y = cy0 - w.r; y <= cy1 + w.r; y++) {
             ssim_hrow(s, &w, y, cx0, cx1, buf + (size_t)5 * n * ((y - cy0 + w.r) % k), la, lb);
-            int cy = y - w.r;
-            if (cy < cy0)
-                continue;
-            for (int i = 0; i < n; i++) {
-                if (!plain && !centre_in(s, cx0 + i, cy))
-                    continue;
-                double m[5] = {0, 0, 0, 0, 0};
-                for (int t = 0; t < k; t++) {
-                    const double *row = buf + (size_t)5 * n * ((cy - w.r + t - cy0 + w.r) % k);
-                    for (int q = 0; q < 5; q++)
-                        m[q] += w.g[t] * row[q * n + i];
-                }
-                double v = ssim_value(m);
-                sum += v;
-                near++;
-                if (v < lo)
-                    lo = v;
-            }
+            if (y - w.r >= cy0)
+                ssim_centres(s, &w, buf, n, cx0, cy0, y - w.r, plain, &acc);
             if (rs_tick(ctx, (uint64_t)n * 8) != RS_OK) {
                 rs_free(ctx, buf);
                 return RS_STOP;
@@ -494,8 +514,8 @@ static int ssim_run(RsCtx *ctx, Pass *s, CmpResult *r)
         }
         rs_free(ctx, buf);
     }
-    r->ssim = total > 0 ? (sum + (double)(total - near)) / (double)total : 1;
-    r->ssim_min = lo;
+    r->ssim = total > 0 ? (acc.sum + (double)(total - acc.near)) / (double)total : 1;
+    r->ssim_min = acc.lo;
     return RS_OK;
 }
 
@@ -504,7 +524,7 @@ static int ssim_run(RsCtx *ctx, Pass *s, CmpResult *r)
 static bool any_alpha(const Pass *s)
 {
     for (int y = s->y0; y < s->y1; y++) {
-        const uint8_t *p = rs_px(s->a, s->x0, y), *q = rs_px(s->b, s->x0, y);
+        const uint8_t *p = rs_px(s->a, 0, y), *q = rs_px(s->b, 0, y);
         uint8_t all = 255;
         for (int x = s->x0; x < s->x1; x++)
             all &= (uint8_t)(p[4 * x + 3] & q[4 * x + 3]);

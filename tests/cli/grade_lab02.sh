@@ -43,7 +43,7 @@ out() { grep -o "\"output\": \"[^\"]*\"" "res/$1/results.json" | sed -n "$(($2 +
 check 'out endless_loop 1 | grep -q "limit: step limit of 10000000 reached"' "the endless loop stops at the spec's step limit"
 check 'out endless_recursion 1 | grep -q "lab02.gfx:6:3: stack overflow: more than 1000 nested calls"' "the endless recursion stops at the depth limit, located"
 check 'out gigabytes 1 | grep -q "limit: printed more than"' "printing without end is stopped"
-check 'out thousands_of_files 1 | grep -q "output file limit reached (5000 files; at most 100)"' "thousands of files are one limit"
+check 'out thousands_of_files 1 | grep -q "output file limit reached (2500 files; at most 100)"' "thousands of files are one limit"
 check 'out huge_canvas 1 | grep -q "exceeds the limit of 16384 pixels per side"' "a huge canvas is refused"
 check 'out write_outside 1 | grep -q "is outside the output folder"' "a write outside the folder is refused"
 check 'out wrong_angle 3 | grep -q "colour LIGHTRED: [0-9]* differing pixels"' "the wrong angle loses the rotated house only"
@@ -61,6 +61,7 @@ for f in lab02.png diff3-lab02.png result.json results.json stdout.txt; do
 done
 check '[ -s res/reference/lab02.png ]' "the reference's picture is kept once"
 check '[ ! -e res/correct/diff3-lab02.png ]' "identical pictures get no difference image"
+check '[ ! -e res/wrong_angle/diff4-lab02.png ]' "tests comparing one picture the same way share one comparison and difference image"
 check '[ "$(wc -c < res/gigabytes/stdout.txt)" = 1048576 ]' "printed output is kept up to the 1 MiB limit"
 check 'grep -q "\"truncated\": true" res/gigabytes/result.json' "and flagged as cut"
 # the difference image: the same size as the picture, red where it differs
