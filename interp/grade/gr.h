@@ -45,6 +45,29 @@ char *gr_printf(Grader *G, const char *fmt, ...)
     ;
 _Noreturn void gr_oom(Grader *G);
 
+/* A stream writing to memory (*buf, *n as open_memstream); fclose it, then
+ * *buf is the text (malloc'ed). */
+FILE *gr_memstream(Grader *G, char **buf, size_t *n);
+
+/* A whole file as NUL-terminated text (at most max bytes; more is cut), or
+ * NULL when it cannot be read. *len (may be NULL) gets its length. */
+char *gr_read_file(Grader *G, const char *path, size_t max, size_t *len);
+
+/* Copy a file as it is (results folders); false when it cannot be done. */
+bool gr_copy_file(const char *from, const char *to);
+
+/* Decoded images by name, each decoded once. */
+typedef struct GrAnimCache {
+    ImgAnim **anims;
+    char **names;
+    int n;
+} GrAnimCache;
+
+/* The image at path decoded (cached under name), or NULL with ctx->err. */
+const ImgAnim *gr_cache_get(Grader *G, GrAnimCache *c, const char *name, const char *path,
+                            RsCtx *ctx);
+void gr_cache_free(GrAnimCache *c);
+
 /* {====== The spec (gr_spec.c) ======} */
 
 typedef enum GrKind {
@@ -234,9 +257,7 @@ typedef struct GrSub {
     GrTest *tests;
     int ntests;
     bool infra_error;      /* the submission could not be run at all (G->msg copied to output) */
-    ImgAnim **decoded;     /* its images decoded once while it is checked */
-    char **decoded_names;
-    int ndecoded;
+    GrAnimCache decoded;   /* its images decoded once while it is checked */
     struct GrMemo *memo;   /* whole-picture comparisons done while it is checked */
     int nmemo;
     char *note;            /* why, when infra_error */
@@ -308,9 +329,7 @@ struct Grader {
     Interp *spec_interp;
     GrRun ref;             /* the reference's run (or its pinned files) */
     bool ref_pinned;
-    ImgAnim **ref_anims;   /* decoded reference images, by spec.ref image order; lazily */
-    char **ref_anim_names;
-    int nref_anims;
+    GrAnimCache ref_images;/* the reference's images, decoded when first compared */
     GrSub *subs;
     int nsubs;
     const char *title;     /* the spec's file name, for reports */

@@ -31,9 +31,6 @@ static char *ref_path(Grader *G, const char *name)
 
 const ImgAnim *gr_ref_image(Grader *G, const char *name)
 {
-    for (int i = 0; i < G->nref_anims; i++)
-        if (strcmp(G->ref_anim_names[i], name) == 0)
-            return G->ref_anims[i];
     char *path = ref_path(G, name);
     if (!path || access(path, R_OK) != 0) {
         snprintf(G->msg, sizeof G->msg, "the reference has no output '%s'", name);
@@ -42,17 +39,10 @@ const ImgAnim *gr_ref_image(Grader *G, const char *name)
     }
     RsCtx ctx;
     rs_ctx_init(&ctx);
-    ImgAnim *a = img_load_anim_file(&ctx, path, NULL);
+    const ImgAnim *a = gr_cache_get(G, &G->ref_images, name, path, &ctx);
     free(path);
-    if (!a) {
+    if (!a)
         snprintf(G->msg, sizeof G->msg, "the reference's %s: %s", name, ctx.err);
-        return NULL;
-    }
-    size_t n = (size_t)G->nref_anims + 1;
-    G->ref_anims = gr_realloc(G, G->ref_anims, sizeof *G->ref_anims * n);
-    G->ref_anim_names = gr_realloc(G, G->ref_anim_names, sizeof *G->ref_anim_names * n);
-    G->ref_anims[G->nref_anims] = a;
-    G->ref_anim_names[G->nref_anims++] = gr_strdup(G, name);
     return a;
 }
 
@@ -85,20 +75,6 @@ static char *run_phrase(Grader *G, const GrRun *r)
         return gr_printf(G, "%s: %s:%d:%d: %s", r->status, r->err_file, r->err_line,
                          r->err_col, msg);
     return gr_printf(G, "%s: %s", r->status, msg);
-}
-
-static void copy_to(Grader *G, const char *from, const char *to)
-{
-    FILE *in = fopen(from, "rb"), *out = in ? fopen(to, "wb") : NULL;
-    char buf[1 << 16];
-    size_t n;
-    while (out && (n = fread(buf, 1, sizeof buf, in)) > 0)
-        if (fwrite(buf, 1, n, out) != n)
-            break;
-    if (in)
-        fclose(in);
-    if (out && fclose(out) != 0)
-        snprintf(G->msg, sizeof G->msg, "cannot write '%s'", to);
 }
 
 /* A file name safe in a results folder: the output's path with '/' as '_'. */
@@ -187,23 +163,6 @@ static void t_saves(Grader *G, GrSub *s, GrTest *t, const GrCheck *c)
  * identical to the reference's (same digest) is not decoded: its figures are
  * the reference's against itself, computed once per test and part (slot).
  * RS_OK or RS_ERR with why in G->msg. */
-/* The submission's image at path, decoded once per submission. */
-static const ImgAnim *sub_image(Grader *G, GrSub *s, const char *path, RsCtx *ctx)
-{
-    for (int i = 0; i < s->ndecoded; i++)
-        if (strcmp(s->decoded_names[i], path) == 0)
-            return s->decoded[i];
-    ImgAnim *a = img_load_anim_file(ctx, path, NULL);
-    if (!a)
-        return NULL;
-    size_t n = (size_t)s->ndecoded + 1;
-    s->decoded = gr_realloc(G, s->decoded, sizeof *s->decoded * n);
-    s->decoded_names = gr_realloc(G, s->decoded_names, sizeof *s->decoded_names * n);
-    s->decoded[s->ndecoded] = a;
-    s->decoded_names[s->ndecoded++] = gr_strdup(G, path);
-    return a;
-}
-
 static int compare_file(Grader *G, GrSub *sub, const GrCheck *cc, int slot, const ImgAnim *ref,
                         const GrOutput *o, const char *path, const char *rsha,
                         const CmpOpts *opts, CmpAnim *an)
@@ -216,7 +175,7 @@ static int compare_file(Grader *G, GrSub *sub, const GrCheck *cc, int slot, cons
         *an = c->same[slot];
         return RS_OK;
     }
-    const ImgAnim *b = same ? ref : sub_image(G, sub, path, &ctx);
+    const ImgAnim *b = same ? ref : gr_cache_get(G, &sub->decoded, path, path, &ctx);
     int rc = b ? cmp_anims(&ctx, ref, b, opts, an) : RS_ERR;
     if (rc != RS_OK) {
         snprintf(G->msg, sizeof G->msg, "%s", ctx.err);
@@ -278,8 +237,8 @@ static void keep_files(Grader *G, GrSub *s, GrTest *t, const GrCheck *c, const c
         return;
     t->sub_file = flat_name(G, "", c->name);
     char *to = gr_printf(G, "%s/%s", dir, t->sub_file);
-    if (access(to, F_OK) != 0)
-        copy_to(G, path, to);
+    if (access(to, F_OK) != 0 && !gr_copy_file(path, to))
+        snprintf(G->msg, sizeof G->msg, "cannot write '%s'", to);
     free(to);
     char *flat = flat_name(G, "", c->ref_name ? c->ref_name : c->name);
     t->ref_file = gr_printf(G, "../reference/%s", flat);
@@ -316,9 +275,7 @@ static char *figures_json(Grader *G, const CmpAnim *an, const CmpLimits *l)
 {
     char *buf = NULL;
     size_t n = 0;
-    FILE *m = open_memstream(&buf, &n);
-    if (!m)
-        gr_oom(G);
+    FILE *m = gr_memstream(G, &buf, &n);
     gr_cmp_json(m, an, l);
     fclose(m);
     return buf;
@@ -490,9 +447,7 @@ static char *shown(Grader *G, const GjVal *v)
 {
     char *buf = NULL;
     size_t n = 0;
-    FILE *m = open_memstream(&buf, &n);
-    if (!m)
-        gr_oom(G);
+    FILE *m = gr_memstream(G, &buf, &n);
     gj_write(m, v);
     fclose(m);
     if (n > 120)
@@ -675,14 +630,6 @@ void gr_check_sub(Grader *G, GrSub *s)
     }
     if (!s->infra_error)
         source_line(G, s);
-    RsCtx ctx;
-    rs_ctx_init(&ctx);
-    for (int i = 0; i < s->ndecoded; i++) {
-        img_anim_free(&ctx, s->decoded[i]);
-        free(s->decoded_names[i]);
-    }
-    free(s->decoded);
-    free(s->decoded_names);
-    s->decoded = NULL, s->decoded_names = NULL, s->ndecoded = 0;
+    gr_cache_free(&s->decoded);
     memo_free(s);
 }

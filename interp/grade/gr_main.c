@@ -104,6 +104,37 @@ char *gr_printf(Grader *G, const char *fmt, ...)
     return s;
 }
 
+FILE *gr_memstream(Grader *G, char **buf, size_t *n)
+{
+    FILE *m = open_memstream(buf, n);
+    if (!m)
+        gr_oom(G);
+    return m;
+}
+
+char *gr_read_file(Grader *G, const char *path, size_t max, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    size_t n = 0, cap = 1 << 14;
+    char *buf = gr_alloc(G, cap + 1);
+    for (;;) {
+        size_t want = (cap < max ? cap : max) - n;
+        size_t got = want ? fread(buf + n, 1, want, f) : 0;
+        n += got;
+        if (got < want || want == 0 || n >= max)
+            break;
+        if (n == cap)
+            buf = gr_realloc(G, buf, (cap *= 2) + 1);
+    }
+    fclose(f);
+    buf[n] = 0;
+    if (len)
+        *len = n;
+    return buf;
+}
+
 /* {====== Options ======} */
 
 static int usage_error(const char *fmt, const char *arg)
@@ -517,41 +548,6 @@ char *gr_sub_dir(Grader *G, const GrSub *s)
 
 /* {====== The reference ======} */
 
-static char *read_small(Grader *G, const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return gr_strdup(G, "");
-    char *buf = NULL;
-    size_t n = 0;
-    char chunk[1 << 15];
-    size_t got;
-    while ((got = fread(chunk, 1, sizeof chunk, f)) > 0 && n < (16u << 20)) {
-        buf = gr_realloc(G, buf, n + got + 1);
-        memcpy(buf + n, chunk, got);
-        n += got;
-    }
-    fclose(f);
-    if (!buf)
-        return gr_strdup(G, "");
-    buf[n] = 0;
-    return buf;
-}
-
-static void copy_file_to(const char *from, const char *to)
-{
-    FILE *in = fopen(from, "rb"), *out = in ? fopen(to, "wb") : NULL;
-    char buf[1 << 15];
-    size_t n;
-    while (out && (n = fread(buf, 1, sizeof buf, in)) > 0)
-        if (fwrite(buf, 1, n, out) != n)
-            break;
-    if (in)
-        fclose(in);
-    if (out)
-        fclose(out);
-}
-
 /* The reference's images in RESULTS/reference/, for the HTML report. */
 static void keep_reference(Grader *G)
 {
@@ -576,7 +572,7 @@ static void keep_reference(Grader *G)
                 *p = '_';
         char *dst = gr_printf(G, "%s/%s", dir, flat);
         if (src)
-            copy_file_to(src, dst);
+            gr_copy_file(src, dst);
         free(src);
         free(dst);
         free(flat);
@@ -589,7 +585,10 @@ static int run_reference(Grader *G)
     const GrSpec *sp = &G->spec;
     if (!sp->ref_script) {
         G->ref_pinned = true;
-        G->ref.out_text = sp->ref_stdout ? read_small(G, sp->ref_stdout) : gr_strdup(G, "");
+        G->ref.out_text = sp->ref_stdout ? gr_read_file(G, sp->ref_stdout, 16 << 20, &G->ref.out_len)
+                                         : NULL;
+        if (!G->ref.out_text)
+            G->ref.out_text = gr_strdup(G, "");
         G->ref.status = gr_strdup(G, "ok");
         keep_reference(G);
         return 0;
@@ -879,7 +878,7 @@ static void copy_tree_plain(Grader *G, const char *from, const char *to)
         char *a = gr_printf(G, "%s/%s", from, e->d_name), *b = gr_printf(G, "%s/%s", to, e->d_name);
         struct stat st;
         if (lstat(a, &st) == 0 && S_ISREG(st.st_mode))
-            copy_file_to(a, b);
+            gr_copy_file(a, b);
         free(a);
         free(b);
     }
@@ -995,14 +994,7 @@ static void grader_free(Grader *G)
     for (int i = 0; i < G->nsubs; i++)
         free_sub(&G->subs[i]);
     free(G->subs);
-    RsCtx ctx;
-    rs_ctx_init(&ctx);
-    for (int i = 0; i < G->nref_anims; i++) {
-        img_anim_free(&ctx, G->ref_anims[i]);
-        free(G->ref_anim_names[i]);
-    }
-    free(G->ref_anims);
-    free(G->ref_anim_names);
+    gr_cache_free(&G->ref_images);
     if (G->work && !G->keep)
         gr_rmtree(G->work);
     if (G->work && G->keep)

@@ -45,6 +45,23 @@ static double round_score(double x)
 
 /* {====== Gradescope ======} */
 
+/* The fields a test has in every JSON form (Gradescope's names). */
+static void test_fields(FILE *f, const GrTest *t, const char *status)
+{
+    fputs("\"name\": ", f);
+    jstr(f, t->name);
+    fputs(", \"number\": ", f);
+    jstr(f, t->number);
+    fputs(", \"score\": ", f);
+    jnum(f, round_score(t->score));
+    fputs(", \"max_score\": ", f);
+    jnum(f, t->max);
+    fprintf(f, ", \"status\": \"%s\", \"output\": ", status);
+    jstr(f, t->output);
+    fputs(", \"visibility\": ", f);
+    jstr(f, t->visibility);
+}
+
 static char *summary_text(const GrSub *s, char *buf, size_t cap)
 {
     int passed = 0;
@@ -77,18 +94,7 @@ void gr_write_gradescope(FILE *f, const GrSub *s)
     for (int i = 0; i < s->ntests; i++) {
         const GrTest *t = &s->tests[i];
         fputs(i ? ",\n    {" : "\n    {", f);
-        fputs("\"name\": ", f);
-        jstr(f, t->name);
-        fputs(", \"number\": ", f);
-        jstr(f, t->number);
-        fputs(", \"score\": ", f);
-        jnum(f, round_score(t->score));
-        fputs(", \"max_score\": ", f);
-        jnum(f, t->max);
-        fprintf(f, ", \"status\": \"%s\", \"output\": ", t->status == GR_PASS ? "passed" : "failed");
-        jstr(f, t->output);
-        fputs(", \"visibility\": ", f);
-        jstr(f, t->visibility);
+        test_fields(f, t, t->status == GR_PASS ? "passed" : "failed");
         if (t->figures)
             fprintf(f, ", \"extra_data\": {\"figures\": %s}", t->figures);
         fputc('}', f);
@@ -352,18 +358,8 @@ static void run_json(FILE *f, const GrRun *r)
 
 static void test_json(FILE *f, const GrTest *t)
 {
-    fputs("{\"number\": ", f);
-    jstr(f, t->number);
-    fputs(", \"name\": ", f);
-    jstr(f, t->name);
-    fputs(", \"score\": ", f);
-    jnum(f, round_score(t->score));
-    fputs(", \"max_score\": ", f);
-    jnum(f, t->max);
-    fprintf(f, ", \"status\": \"%s\", \"output\": ", status_word(t->status));
-    jstr(f, t->output);
-    fputs(", \"visibility\": ", f);
-    jstr(f, t->visibility);
+    fputc('{', f);
+    test_fields(f, t, status_word(t->status));
     fprintf(f, ", \"figures\": %s, \"files\": {\"submission\": ", t->figures ? t->figures : "null");
     jstr(f, t->sub_file);
     fputs(", \"reference\": ", f);
@@ -437,9 +433,7 @@ static char *raw_json(Grader *G, const GjVal *v)
         return NULL;
     char *buf = NULL;
     size_t n = 0;
-    FILE *m = open_memstream(&buf, &n);
-    if (!m)
-        gr_oom(G);
+    FILE *m = gr_memstream(G, &buf, &n);
     gj_write(m, v);
     fclose(m);
     return buf;

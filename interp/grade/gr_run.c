@@ -175,6 +175,50 @@ int gr_run_prepare(Grader *G, GrRun *r, const char *src, const char *script)
     return rc;
 }
 
+bool gr_copy_file(const char *from, const char *to)
+{
+    FILE *in = fopen(from, "rb"), *out = in ? fopen(to, "wb") : NULL;
+    char buf[1 << 15];
+    size_t n;
+    bool ok = out != NULL;
+    while (ok && (n = fread(buf, 1, sizeof buf, in)) > 0)
+        ok = fwrite(buf, 1, n, out) == n;
+    if (in)
+        fclose(in);
+    if (out && fclose(out) != 0)
+        ok = false;
+    return ok;
+}
+
+const ImgAnim *gr_cache_get(Grader *G, GrAnimCache *c, const char *name, const char *path,
+                            RsCtx *ctx)
+{
+    for (int i = 0; i < c->n; i++)
+        if (strcmp(c->names[i], name) == 0)
+            return c->anims[i];
+    ImgAnim *a = img_load_anim_file(ctx, path, NULL);
+    if (!a)
+        return NULL;
+    c->anims = gr_realloc(G, c->anims, sizeof *c->anims * (size_t)(c->n + 1));
+    c->names = gr_realloc(G, c->names, sizeof *c->names * (size_t)(c->n + 1));
+    c->anims[c->n] = a;
+    c->names[c->n++] = gr_strdup(G, name);
+    return a;
+}
+
+void gr_cache_free(GrAnimCache *c)
+{
+    RsCtx ctx;
+    rs_ctx_init(&ctx);
+    for (int i = 0; i < c->n; i++) {
+        img_anim_free(&ctx, c->anims[i]);
+        free(c->names[i]);
+    }
+    free(c->anims);
+    free(c->names);
+    memset(c, 0, sizeof *c);
+}
+
 /* {====== Starting ======} */
 
 typedef struct Argv {

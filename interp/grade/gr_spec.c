@@ -130,14 +130,21 @@ static Value bi_saves(Interp *I, BiArgs *a)
 
 /* {====== matches() ======} */
 
-static void parts_region(Interp *I, BiArgs *a, int i, GrCheck *c)
+/* The list of parts at argument i, with room for them in c. */
+static ObjList *parts_list(Interp *I, BiArgs *a, int i, GrCheck *c, const char *what)
 {
     ObjList *l = AS_LIST(a->v[i]);
     if (l->len < 1 || l->len > 64)
-        bi_arg_error(I, a, i, "give 1 to 64 regions, got %d", l->len);
+        bi_arg_error(I, a, i, "give 1 to 64 %s, got %d", what, l->len);
     c->parts = calloc((size_t)l->len, sizeof *c->parts);
     if (!c->parts)
         bi_error(I, "out of memory");
+    return l;
+}
+
+static void parts_region(Interp *I, BiArgs *a, int i, GrCheck *c)
+{
+    ObjList *l = parts_list(I, a, i, c, "regions");
     for (int k = 0; k < l->len; k++) {
         Value r = l->items[k];
         ObjList *q = r.type == VAL_OBJ && r.as.obj->type == OBJ_LIST ? AS_LIST(r) : NULL;
@@ -158,12 +165,7 @@ static void parts_region(Interp *I, BiArgs *a, int i, GrCheck *c)
 
 static void parts_color(Interp *I, BiArgs *a, int i, GrCheck *c)
 {
-    ObjList *l = AS_LIST(a->v[i]);
-    if (l->len < 1 || l->len > 64)
-        bi_arg_error(I, a, i, "give 1 to 64 colours, got %d", l->len);
-    c->parts = calloc((size_t)l->len, sizeof *c->parts);
-    if (!c->parts)
-        bi_error(I, "out of memory");
+    ObjList *l = parts_list(I, a, i, c, "colours");
     for (int k = 0; k < l->len; k++) {
         if (l->items[k].type != VAL_COLOR)
             bi_arg_error(I, a, i, "item %d is not a colour", k + 1);
@@ -272,12 +274,10 @@ static Value bi_computes(Interp *I, BiArgs *a)
     if (a->given[1]) {
         char *buf = NULL;
         size_t n = 0;
-        FILE *m = open_memstream(&buf, &n);
-        if (!m)
-            bi_error(I, "out of memory");
+        FILE *m = gr_memstream(sp->G, &buf, &n);
         gr_value_json(m, a->v[1], 0);
         fclose(m);
-        need_string(I, c->expect = buf);
+        c->expect = buf;
     }
     c->rel = bi_num(a, 2), c->abs = bi_num(a, 3);
     if (!(c->rel >= 0) || !(c->abs >= 0))
@@ -531,30 +531,6 @@ const Builtin bi_grade_table[] = {
 
 /* {====== Reading a spec ======} */
 
-static char *read_text(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    size_t cap = 1 << 14, n = 0;
-    char *buf = malloc(cap + 1);
-    while (buf) {
-        n += fread(buf + n, 1, cap - n, f);
-        if (n < cap || cap >= (1u << 24))
-            break;
-        char *nb = realloc(buf, cap * 2 + 1);
-        if (!nb)
-            free(buf);
-        buf = nb;
-        cap *= 2;
-    }
-    fclose(f);
-    if (buf)
-        buf[n] = 0;
-    *len = n;
-    return buf;
-}
-
 static void limits_init(GrLimits *l)
 {
     l->cpu = 10;
@@ -580,7 +556,7 @@ int gr_spec_load(Grader *G, const char *path)
             : slash         ? gr_strndup(G, path, (size_t)(slash - path))
                             : gr_strdup(G, "");
     size_t len;
-    char *text = read_text(path, &len);
+    char *text = gr_read_file(G, path, 16 << 20, &len);
     if (!text) {
         fprintf(stderr, "gfxlab grade: cannot read the spec '%s'\n", path);
         return 74;
