@@ -108,39 +108,10 @@ f_other,0,4,runtime_error,0,0"
 mkdir -p subs/empty subs/many
 printf 'print(1)\n' > subs/many/a.gfx
 printf 'print(2)\n' > subs/many/b.gfx
-printf 'int main(void) { return 0; }\n' > subs/prog.c
 expect_rc 0 "$GFX" grade spec/print.grade.gfx subs/empty subs/many subs/nowhere $W
 check 'grep -q "^empty: 0 / 9: the folder holds no script (.gfx, .c or .cpp)$" stdout.txt' "an empty folder"
 check 'grep -q "^many: 0 / 9: the folder holds several scripts (a.gfx, b.gfx)" stdout.txt' "several scripts"
 check 'grep -q "^nowhere: 0 / 9: cannot read .*subs/nowhere.: No such file or directory$" stdout.txt' "a missing submission"
-# a C program runs through gfxcc --run; without gfxcc it cannot be graded
-if ! command -v gfxcc >/dev/null 2>&1 && [ ! -x "$(dirname "$GFX")/gfxcc" ]; then
-    expect_rc 0 "$GFX" grade spec/print.grade.gfx subs/prog.c $W
-    check 'grep -q "^prog: 0 / 9: a C program needs gfxcc, which is not installed$" stdout.txt' \
-          "a C submission without gfxcc is scored 0 with the reason"
-fi
-# gfxcc is called with the run's options: a stand-in that writes a report
-mkdir -p fakebin
-cat > fakebin/gfxcc <<'SH'
-#!/bin/sh
-# a stand-in for gfxcc --run: prints its arguments, writes the report
-report=""; out=""
-while [ $# -gt 0 ]; do
-    case $1 in --report) report=$2; shift ;; -o) out=$2; shift ;; esac
-    last=$1; shift
-done
-echo "args ok: $last"
-printf '{"status": "ok", "exit_code": 0, "error": null, "outputs": []}' > "$report"
-SH
-chmod +x fakebin/gfxcc
-cat > spec/c.grade.gfx <<'G'
-reference(stdout: "none.txt")
-test("runs", 1, runs())
-test("ran prog.c", 1, prints("^args ok: prog.c$", mode: "regex"))
-G
-expect_rc 0 env PATH="$OUT/fakebin:$PATH" "$GFX" grade spec/c.grade.gfx subs/prog.c $W
-check 'grep -q "^prog: 2 / 2$" stdout.txt' "a C submission is run through gfxcc --run ($(head -3 stdout.txt))"
-
 # {====== wrong specs ======}
 printf 'reference("nope.gfx")\ntest("x", 1, runs())\n' > spec/bad1.grade.gfx
 expect_rc 74 "$GFX" grade spec/bad1.grade.gfx subs/same $W

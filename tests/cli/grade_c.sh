@@ -1,0 +1,33 @@
+# A C submission (a Turbo C program) is graded through gfxcc --run with the
+# same sandbox and limits as a script: the Turbo C version of lab 2, right
+# and with a wrong angle, against a gfxlab model solution. Without gfxcc a
+# C submission scores 0 with the reason, and the others are still graded.
+. "$(dirname "$0")/lib.sh"
+C=$SRC/tests/grade/c
+mkdir -p work
+GFXCC=$(dirname "$GFX")/gfxcc
+if [ ! -x "$GFXCC" ]; then
+    echo "FAIL: gfxcc is not built beside gfxlab ($GFXCC)"; fails=$((fails+1)); finish; exit 1
+fi
+expect_rc 0 "$GFX" grade "$C/spec/c.grade.gfx" "$C/correct" "$C/wrong_angle" --work "$OUT/work" --format csv
+expect_file stdout.txt "submission,score,max_score,run,the program runs,the four houses,the numbers printed
+correct,16,16,ok,2,12,2
+wrong_angle,11,16,ok,2,9,0"
+expect_rc 0 "$GFX" grade "$C/spec/c.grade.gfx" "$C/wrong_angle" --work "$OUT/work"
+check 'grep -q "colour LIGHTRED: 493 differing pixels" stdout.txt' "the wrong angle costs the rotated house"
+check 'grep -q "0.707107 is not 0.866025 (within rel 1e-05" stdout.txt' "and the printed numbers"
+# a program that does not compile is a syntax error, located
+mkdir -p broken
+printf '#include <graphics.h>\nint main(void) { initgraph(0, 0, "") return 0; }\n' > broken/lab02.c
+expect_rc 0 "$GFX" grade "$C/spec/c.grade.gfx" broken --work "$OUT/work"
+check 'grep -q "^broken: 0 / 16$" stdout.txt && grep -q "syntax_error" stdout.txt' \
+      "a program that does not compile scores 0 as a syntax error ($(sed -n 2p stdout.txt))"
+# without gfxcc beside gfxlab or on PATH
+mkdir -p alone
+cp "$GFX" alone/gfxlab
+mkdir -p mixed
+cp "$C/correct/lab02.c" mixed/
+expect_rc 0 env PATH=/usr/bin:/bin alone/gfxlab grade "$C/spec/c.grade.gfx" mixed --work "$OUT/work"
+check 'grep -q "^mixed: 0 / 16: a C program needs gfxcc, which is not installed$" stdout.txt' \
+      "without gfxcc a C submission is scored 0 with the reason ($(head -1 stdout.txt))"
+finish
