@@ -749,13 +749,15 @@ static void grade_all(Grader *G)
         }
         if (nactive == 0)
             continue;
-        int n = 0;
+        int n = 0, wait_ms = 100;
         for (int i = 0; i < nactive; i++) {
             GrRun *r = &G->subs[active[i]].run;
             pf[n++] = (struct pollfd){r->fd_out, POLLIN, 0};
             pf[n++] = (struct pollfd){r->fd_err, POLLIN, 0};
+            if (r->fd_out < 0 && r->fd_err < 0)
+                wait_ms = 2;   /* its pipes are closed: it is about to end */
         }
-        poll(pf, (nfds_t)n, 100);
+        poll(pf, (nfds_t)n, wait_ms);
         for (int i = 0; i < nactive; i++) {
             GrSub *s = &G->subs[active[i]];
             gr_run_pump(G, &s->run);

@@ -302,7 +302,9 @@ static void set_limit(int res, rlim_t soft, rlim_t hard)
     setrlimit(res, &rl);
 }
 
-/* In the child, between fork and exec: only async-signal-safe calls. */
+/* In the child, between vfork and exec: it shares the grader's memory, so
+ * only system calls that write no memory of it (everything it uses was
+ * prepared before). */
 typedef struct ChildLimits {
     rlim_t cpu, fsize;
 } ChildLimits;
@@ -352,7 +354,9 @@ int gr_run_start(Grader *G, GrRun *r)
     ChildLimits cl = {(rlim_t)ceil(l->cpu) + 1, (rlim_t)(l->file_mib * 1048576.0) + 65536};
     fflush(NULL);
     r->started = gr_now();
-    pid_t pid = fork();
+    /* vfork: no copy of the grader's page tables, no copy-on-write faults
+     * afterwards; the child only sets itself up and execs */
+    pid_t pid = vfork();
     if (pid == 0)
         exec_child(in, po, pe, &a, &cl);
     free(in);
