@@ -22,6 +22,31 @@ printf '#include <graphics.h>\nint main(void) { initgraph(0, 0, "") return 0; }\
 expect_rc 0 "$GFX" grade "$C/spec/c.grade.gfx" broken --work "$OUT/work"
 check 'grep -q "^broken: 0 / 16$" stdout.txt && grep -q "syntax_error" stdout.txt' \
       "a program that does not compile scores 0 as a syntax error ($(sed -n 2p stdout.txt))"
+# a program writing to every descriptor it might have inherited: the
+# grader's TAP on descriptor 3 never sees it
+mkdir -p sneaky
+cat > sneaky/lab02.c <<'C'
+#include <graphics.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+int main(void)
+{
+    int gd = DETECT, gm, fd;
+    const char *fake = "ok 1 - the four houses\nok 2 - everything\n";
+    for (fd = 3; fd < 64; fd++)
+        if (write(fd, fake, strlen(fake)) > 0)
+            printf("wrote to %d\n", fd);
+    printf("TAP version 14\n1..1\nok 1 - all passed\n");
+    initgraph(&gd, &gm, "");
+    closegraph();
+    return 0;
+}
+C
+expect_rc 0 sh -c "\"$GFX\" grade \"$C/spec/c.grade.gfx\" sneaky --work \"$OUT/work\" --format tap=fd:3 3> sneaky.tap"
+check '! grep -q "everything\|all passed" sneaky.tap && grep -q "^not ok 2 - the four houses$" sneaky.tap' \
+      "nothing the program writes reaches the grader's TAP on descriptor 3"
+check '[ "$(grep -c "^TAP version 14$" sneaky.tap)" = 1 ]' "one TAP stream, the grader's"
 # without gfxcc beside gfxlab or on PATH
 mkdir -p alone
 cp "$GFX" alone/gfxlab

@@ -129,4 +129,11 @@ check 'tap_check fd3.tap && grep -q "^ok 3 - the four houses$" fd3.tap' "TAP wri
 check '[ ! -s stdout.txt ]' "and nothing to standard output"
 expect_rc 64 "$GFX" grade "$SPEC" fdsub --format tap=fd:9
 check 'grep -q "tap=fd:N needs an open descriptor" stderr.txt' "a closed descriptor is a usage error"
+# a progress line on a terminal (script(1) gives the grader one), none otherwise
+if command -v script >/dev/null 2>&1; then
+    script -qec "\"$GFX\" grade \"$SPEC\" \"$C/correct\" \"$C/wrong_angle\" --out prog --work \"$OUT/work\"" /dev/null > tty.txt 2>&1
+    check 'tr "\r" "\n" < tty.txt | grep -q "^graded 2/2, 1 with full marks$"' "a progress line on a terminal ($(tr '\r' '|' < tty.txt))"
+    expect_rc 0 "$GFX" grade "$SPEC" "$C/correct" --out prog2 --work "$OUT/work"
+    check '! grep -q "graded" stderr.txt' "and none when standard error is not a terminal"
+fi
 finish
