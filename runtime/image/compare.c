@@ -781,21 +781,32 @@ static void *read_file(RsCtx *ctx, const char *path, size_t *n)
     return buf;
 }
 
-static int source_open(RsCtx *ctx, Source *s, const char *path)
+static void source_close(RsCtx *ctx, Source *s);
+
+/* A source over file bytes (borrowed: the caller keeps data until it is
+ * closed; a still image is decoded at once). */
+static int source_mem(RsCtx *ctx, Source *s, const void *data, size_t n, const char *name)
 {
     memset(s, 0, sizeof *s);
-    size_t n = 0;
-    s->data = read_file(ctx, path, &n);
-    if (!s->data)
-        return RS_ERR;
-    if (img_detect(s->data, n) == IMG_FORMAT_GIF) {
-        s->gif = img_gif_open(ctx, s->data, n, path, NULL);
+    if (img_detect(data, n) == IMG_FORMAT_GIF) {
+        s->gif = img_gif_open(ctx, data, n, name, NULL);
         return s->gif ? RS_OK : RS_ERR;
     }
-    s->still = img_load_mem(ctx, s->data, n, path, NULL);
-    rs_free(ctx, s->data);
-    s->data = NULL;
+    s->still = img_load_mem(ctx, data, n, name, NULL);
     return s->still ? RS_OK : RS_ERR;
+}
+
+static int source_open(RsCtx *ctx, Source *s, const char *path)
+{
+    size_t n = 0;
+    void *data = read_file(ctx, path, &n);
+    if (!data)
+        return RS_ERR;
+    int rc = source_mem(ctx, s, data, n, path);
+    s->data = data;   /* owned now */
+    if (rc != RS_OK)
+        source_close(ctx, s);
+    return rc;
 }
 
 /* The next frame, or NULL at the end (*rc says whether that was an error). */
@@ -867,6 +878,20 @@ int cmp_files(RsCtx *ctx, const char *path_a, const char *path_b, const CmpOpts 
     if (source_open(ctx, &sa, path_a) != RS_OK)
         return RS_ERR;
     if (source_open(ctx, &sb, path_b) != RS_OK) {
+        source_close(ctx, &sa);
+        return RS_ERR;
+    }
+    return compare_sources(ctx, &sa, &sb, opts, an);
+}
+
+int cmp_mems(RsCtx *ctx, const void *a, size_t na, const char *name_a, const void *b,
+             size_t nb, const char *name_b, const CmpOpts *opts, CmpAnim *an)
+{
+    cmp_anim_init(an);
+    Source sa, sb;
+    if (source_mem(ctx, &sa, a, na, name_a) != RS_OK)
+        return RS_ERR;
+    if (source_mem(ctx, &sb, b, nb, name_b) != RS_OK) {
         source_close(ctx, &sa);
         return RS_ERR;
     }

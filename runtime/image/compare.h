@@ -145,6 +145,11 @@ void cmp_anim_free(RsCtx *ctx, CmpAnim *an);
 int cmp_files(RsCtx *ctx, const char *path_a, const char *path_b, const CmpOpts *opts,
               CmpAnim *an);
 
+/* The same from file bytes in memory (borrowed; the names are for
+ * errors). */
+int cmp_mems(RsCtx *ctx, const void *a, size_t na, const char *name_a, const void *b,
+             size_t nb, const char *name_b, const CmpOpts *opts, CmpAnim *an);
+
 /* The same with the first already decoded (a reference compared with many
  * files), and with both in memory. */
 struct ImgAnim;

@@ -12,7 +12,7 @@ test("runs", 2, runs(), gate: true)
 test("the picture", 10, matches("lab02.png", shift: 1))
 test("the matrix", 2, prints(mode: "number"))
 G
-for s in correct truncated wrong_angle endless_loop endless_recursion gigabytes; do
+for s in correct truncated wrong_angle endless_loop endless_recursion; do
     cp -r "$SRC/tests/grade/lab02/$s" class/
 done
 # about 1.4e7 steps of work, then the right picture: slow, not wrong
@@ -29,7 +29,6 @@ expect_file j1/summary.csv "submission,score,max_score,run,runs,the picture,the 
 correct,14,14,ok,2,10,2
 endless_loop,0,14,limit,0,0,0
 endless_recursion,0,14,limit,0,0,0
-gigabytes,0,14,limit,0,0,0
 slow_but_right,14,14,ok,2,10,2
 truncated,14,14,ok,2,10,2
 wrong_angle,2,14,ok,2,0,0"

@@ -457,6 +457,8 @@ static void test_failures(void)
     CmpAnim an;
     CHECK_INT(cmp_files(&ctx, "no-such-file.png", "x.png", &o, &an), RS_ERR);
     CHECK(strstr(ctx.err, "no-such-file.png") != NULL);
+    CHECK_INT(cmp_mems(&ctx, "junk", 4, "a.png", "junk", 4, "b.png", &o, &an), RS_ERR);
+    CHECK(strstr(ctx.err, "a.png") != NULL);
     rs_image_free(&ctx, a);
     rs_image_free(&ctx, b);
 }
