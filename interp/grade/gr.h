@@ -284,6 +284,12 @@ char *gr_text_diff(Grader *G, const char *a, const char *b, int max_lines);
 
 /* {====== Writing results (gr_out.c, gr_html.c) ======} */
 
+/* Printed output the class-wide results keep of each submission (its own
+ * results folder keeps all of it): the text is cut to this once the
+ * submission's own files are written, and when results are read back. */
+#define GR_CLASS_STDOUT (64u << 10)
+void gr_clip_stdout(GrRun *r);
+
 typedef enum GrFormat {
     GF_GRADESCOPE, GF_TAP, GF_JUNIT, GF_JSON, GF_CSV, GF_HTML, GF_NFORMATS
 } GrFormat;

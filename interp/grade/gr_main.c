@@ -702,6 +702,7 @@ static void finish_sub(Grader *G, GrSub *s)
         gr_run_finish(G, &s->run);
     gr_check_sub(G, s);
     write_sub(G, s);
+    gr_clip_stdout(&s->run);   /* a class of chatty scripts must not fill the memory */
     if (s->run.dir && !G->keep)
         gr_rmtree(s->run.dir);
 }

@@ -414,6 +414,14 @@ void gr_write_json(FILE *f, Grader *G)
     fputs("]}\n", f);
 }
 
+void gr_clip_stdout(GrRun *r)
+{
+    if (r->out_text && r->out_len > GR_CLASS_STDOUT) {
+        r->out_len = GR_CLASS_STDOUT;
+        r->out_text[r->out_len] = 0;
+    }
+}
+
 /* {====== Reading a submission back ======} */
 
 static char *get_str(Grader *G, const GjVal *o, const char *k)
@@ -462,6 +470,7 @@ static void read_run(Grader *G, const GjVal *j, GrRun *r)
     r->out_text = gr_strndup(G, text && text->type == GJ_STR ? text->str : "",
                              text && text->type == GJ_STR ? text->len : 0);
     r->out_len = text && text->type == GJ_STR ? text->len : 0;
+    gr_clip_stdout(r);
     const GjVal *outs = gj_get(j, "outputs");
     r->noutputs = gj_len(outs);
     r->outputs = gr_alloc(G, sizeof *r->outputs * (size_t)(r->noutputs + 1));
