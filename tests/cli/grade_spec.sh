@@ -108,6 +108,19 @@ f_other,0,4,runtime_error,0,0"
 mkdir -p subs/empty subs/many
 printf 'print(1)\n' > subs/many/a.gfx
 printf 'print(2)\n' > subs/many/b.gfx
+# links and pipes in a submission are not copied: they could lead out of it
+mkdir -p subs/linked
+ln -s /etc/hostname subs/linked/s.gfx
+mkfifo subs/linked/pipe.gfx 2>/dev/null || true
+expect_rc 0 "$GFX" grade spec/print.grade.gfx subs/linked $W
+check 'grep -q "^linked: 0 / 9: the folder holds no script" stdout.txt' "a link named like a script is not one"
+mkdir -p subs/withlink
+cp spec/ref.gfx subs/withlink/s.gfx
+ln -s /etc/passwd subs/withlink/passwd.png
+expect_rc 0 "$GFX" grade spec/print.grade.gfx subs/withlink $W --keep
+check '[ -n "$(find "$OUT/work" -name s.gfx)" ] && [ -z "$(find "$OUT/work" -name passwd.png)" ]' \
+      "the script is copied into the run's folder, a link to a file outside is not"
+rm -rf "$OUT/work"/gfxlab-grade-*
 expect_rc 0 "$GFX" grade spec/print.grade.gfx subs/empty subs/many subs/nowhere $W
 check 'grep -q "^empty: 0 / 9: the folder holds no script (.gfx, .c or .cpp)$" stdout.txt' "an empty folder"
 check 'grep -q "^many: 0 / 9: the folder holds several scripts (a.gfx, b.gfx)" stdout.txt' "several scripts"
