@@ -3,6 +3,7 @@
 
 #include "builtins.h"
 #include "eval.h"
+#include "lint.h"
 #include "parse.h"
 #include "resolve.h"
 #include "xmath.h"
@@ -188,6 +189,7 @@ int interp_pcall(Interp *I, void (*fn)(Interp *, void *), void *ud)
     size_t sp = I->sp, fp = I->fp;
     int depth = I->depth, nframes = I->nframes, ngstack = I->ngstack;
     const Source *src = I->cur_src;
+    struct EvXfScope *xf_scope = I->xf_scope;
     I->jmp = &j;
     if (setjmp(j.buf) == 0) {
         fn(I, ud);
@@ -204,6 +206,7 @@ int interp_pcall(Interp *I, void (*fn)(Interp *, void *), void *ud)
     I->depth = depth;
     I->nframes = nframes;
     I->cur_src = src;
+    I->xf_scope = xf_scope;
     I->cur_call = NULL;
     I->cur_bi = NULL;
     I->pending = 0;
@@ -498,9 +501,14 @@ static void run_protected(Interp *I, void *ud)
 {
     RunArgs *ra = ud;
     rv_resolve_chunk(I, ra->root);
+    if (!ra->repl)
+        lint_chunk(I, ra->root);
     ev_prepare(ra->root);
-    if (ra->run)
+    if (ra->run) {
         ev_run_chunk(I, ra->root, ra->repl);
+        if (!ra->repl)
+            bi_3d_warn_unrendered(I);
+    }
 }
 
 static int run_chunk(Interp *I, const char *name, const char *src, size_t len, bool repl,

@@ -510,10 +510,12 @@ const Builtin bi_core_table[] = {
     {"sin", bi_sin, "deg:num", "Sine of an angle in degrees (exact at multiples of 30 and 45)."},
     {"cos", bi_cos, "deg:num", "Cosine of an angle in degrees."},
     {"tan", bi_tan, "deg:num", "Tangent of an angle in degrees."},
-    {"asin", bi_asin, "x:num", "Arc sine, in degrees."},
-    {"acos", bi_acos, "x:num", "Arc cosine, in degrees."},
-    {"atan", bi_atan, "x:num", "Arc tangent, in degrees."},
-    {"atan2", bi_atan2, "y:num, x:num", "Angle of the vector (x, y) in degrees, -180..180."},
+    {"asin", bi_asin, "x:num", "Arc sine, in degrees (-90..90)."},
+    {"acos", bi_acos, "x:num", "Arc cosine, in degrees (0..180)."},
+    {"atan", bi_atan, "x:num", "Arc tangent, in degrees (-90..90)."},
+    {"atan2", bi_atan2, "y:num, x:num",
+     "Angle of the vector (x, y) in degrees, -180..180, from +x towards +y: clockwise on the "
+     "y-down screen, as rotate() turns."},
     {"sqrt", bi_sqrt, "x:num", "Square root."},
     {"abs", bi_abs, "x:num", "Absolute value."},
     {"floor", bi_floor, "x:num", "Largest integer <= x."},
@@ -526,7 +528,7 @@ const Builtin bi_core_table[] = {
     {"log", bi_log, "x:num, base:num?", "Natural logarithm, or to the given base."},
     {"hypot", bi_hypot, "x:num, y:num", "sqrt(x*x + y*y) without overflow."},
     {"sign", bi_sign, "x:num", "-1, 0 or 1."},
-    {"radians", bi_radians, "deg:num", "Degrees to radians."},
+    {"radians", bi_radians, "deg:num", "Degrees to radians (angles are degrees everywhere else)."},
     {"degrees", bi_degrees, "rad:num", "Radians to degrees."},
     {"min", bi_min, "...", "Smallest of the numbers (or of one list)."},
     {"max", bi_max, "...", "Largest of the numbers (or of one list)."},
@@ -559,7 +561,9 @@ const Builtin bi_core_table[] = {
      "copy(list): a shallow copy of a list; copy(\"layer\"): paste that layer's pixels into the current layer."},
     {"rgb", bi_rgb, "r:num, g:num, b:num, a:num?", "A colour from 0..255 channels."},
     {"rgba", bi_rgb, "r:num, g:num, b:num, a:num", "A colour with alpha, all channels 0..255."},
-    {"hsv", bi_hsv, "h:num, s:num, v:num, a:num?", "A colour from hue (degrees), saturation and value (0..1)."},
+    {"hsv", bi_hsv, "h:num, s:num, v:num, a:num?",
+     "A colour from hue (degrees on the colour wheel: 0 red, 120 green, 240 blue), saturation and "
+     "value (0..1)."},
     {NULL, NULL, NULL, NULL},
 };
 
@@ -567,6 +571,7 @@ const Builtin bi_core_table[] = {
 const BiConst bi_core_consts[] = {
     {"pi", {.type = VAL_NUM, .as.num = 3.14159265358979323846}, "Numbers"},
     {"PI", {.type = VAL_NUM, .as.num = 3.14159265358979323846}, "Numbers"},
+    {"M_PI", {.type = VAL_NUM, .as.num = 3.14159265358979323846}, "Numbers"},
     {"inf", {.type = VAL_NUM, .as.num = HUGE_VAL}, "Numbers"},
     PAL("BLACK", 0, 0x00, 0x00, 0x00),
     PAL("BLUE", 1, 0x00, 0x00, 0xAA),

@@ -519,6 +519,7 @@ static Value bi_load_frames(Interp *I, BiArgs *a)
  * rotates, shears or mirrors. */
 static void image_xform(Interp *I, double *sx, double *sy, double *tx, double *ty)
 {
+    bi_need_2d(I);
     const double *m = I->gs.xf;
     if (m[1] != 0 || m[3] != 0 || m[0] <= 0 || m[4] <= 0)
         bi_error(I, "images are drawn with translate and scale only (the current transform "
@@ -1241,9 +1242,29 @@ static Value bi_outer_glow(Interp *I, BiArgs *a)
     return val_nil();
 }
 
+/* stroke() is also p5.js's outline colour: stroke(RED), stroke(255, 0, 0)
+ * and stroke(255) (out of the style's sizes) get the gfxlab way instead of
+ * a layer style nobody asked for. */
+_Noreturn static void stroke_p5(Interp *I, BiArgs *a, int i)
+{
+    bi_arg_error(I, a, i, "stroke(size, color, position) is the layer style, an outline around "
+                          "the layer's pixels; p5.js's stroke colour is setcolor(c) or color(c) "
+                          "here, and its strokeWeight linewidth(n)");
+}
+
 static Value bi_stroke(Interp *I, BiArgs *a)
 {
     static const StyleArgs sa = {-1, -1, -1, 1, 3, -1, 4, 0, 2, 5};
+    if (a->v[0].type == VAL_COLOR)
+        stroke_p5(I, a, 0);
+    if (a->v[2].type == VAL_NUM)
+        stroke_p5(I, a, 2);
+    if (a->given[0] && !(bi_num(a, 0) >= 1 && bi_num(a, 0) <= 250)) {
+        char num[32];
+        val_format_num(num, sizeof num, bi_num(a, 0));
+        bi_arg_error(I, a, 0, "the size of a stroke is 1..250 pixels (as in Photoshop), got %s; "
+                              "p5.js's stroke colour is setcolor(c) or color(c) here", num);
+    }
     style_set(I, a, &sa, IMG_STYLE_STROKE);
     return val_nil();
 }
@@ -1530,9 +1551,10 @@ const Builtin bi_img_table[] = {
     {"outer_glow", bi_outer_glow, "blur:num?, " STYLE_TAIL,
      "Outer glow (default #ffffbe 75% screen, blur 4)."},
     {"stroke", bi_stroke,
-     "size:int?, color:color?, position:str?, opacity:num?, blend:str?, layer:str?",
-     "Stroke of the layer's outline (default black, 3 px, \"outside\"; also \"inside\", "
-     "\"center\")."},
+     "size:int|color?, color:color?, position:str|num?, opacity:num?, blend:str?, layer:str?",
+     "Layer style: a stroke of the layer's outline, size 1..250 px (default black, 3 px, "
+     "\"outside\"; also \"inside\", \"center\"). Not p5.js's stroke colour: that is "
+     "setcolor(c)."},
     {"clear_style", bi_clear_style, "kind:str?, layer:str?",
      "Switch a layer style off (\"drop-shadow\", ...; default all)."},
     /* selections */
@@ -1631,7 +1653,7 @@ const Builtin bi_img_table[] = {
     {"gaussian_blur", img_bi_gaussian_blur, "radius:num, edge:str=\"clamp\"",
      "Gaussian blur; radius is the standard deviation in pixels."},
     {"motion_blur", img_bi_motion_blur, "distance:num, angle:num=0, edge:str=\"clamp\"",
-     "Blur along a line of distance pixels at angle degrees (counter-clockwise)."},
+     "Blur along a line of distance pixels at angle degrees, counter-clockwise on screen from +x."},
     {"sharpen", img_bi_sharpen, "amount:num=1, edge:str=\"clamp\"",
      "Sharpen with [0 -a 0; -a 1+4a -a; 0 -a 0]."},
     {"unsharp_mask", img_bi_unsharp_mask,
@@ -1655,14 +1677,16 @@ const Builtin bi_img_table[] = {
      "Darken towards the corners (radius, softness as fractions of the half diagonal)."},
     {"solarize", img_bi_solarize, "threshold:int=128", "Invert every channel above threshold."},
     {"halftone", img_bi_halftone, "cell:num=8, angle:num=45, color:bool=false",
-     "Halftone dot screen (color: true, C, M, Y screens)."},
+     "Halftone dot screen turned by angle degrees, clockwise on screen (color: true, C, M, Y "
+     "screens at angle + 15, + 75, + 0)."},
     {"wave", img_bi_wave,
      "amplitude:num=10, wavelength:num=60, phase:num=0, vertical:bool=false, edge:str=\"clamp\"",
-     "Wave distortion (columns shift; vertical: rows shift)."},
+     "Wave distortion (columns shift; vertical: rows shift); phase in degrees."},
     {"ripple", img_bi_ripple, "amplitude:num=4, wavelength:num=20, phase:num=0, "
-     "edge:str=\"clamp\"", "Concentric ripples around the centre."},
+     "edge:str=\"clamp\"", "Concentric ripples around the centre; phase in degrees."},
     {"twirl", img_bi_twirl, "angle:num=90, radius:num=1, edge:str=\"clamp\"",
-     "Twirl around the centre (radius: fraction of half the smaller side)."},
+     "Twirl around the centre by angle degrees, counter-clockwise on screen (radius: fraction of "
+     "half the smaller side)."},
     {"pinch", img_bi_pinch, "amount:num=50, radius:num=1, edge:str=\"clamp\"",
      "Pinch (amount 0..100) or bulge (-100..0)."},
     {"spherize", img_bi_spherize, "amount:num=100, radius:num=1, edge:str=\"clamp\"",
@@ -1676,7 +1700,8 @@ const Builtin bi_img_table[] = {
      "name:str?, colors:int?, dither:bool?, method:str?, threshold:int?, cell:num?, angle:num?, "
      "gray:str?, gcr:num?, inks:list?",
      "Set the colour mode (\"rgb\", \"gray\", \"indexed\", \"bitmap\", \"cmyk\", \"lab\", "
-     "\"hsb\", \"duotone\") with its options; returns the mode's name."},
+     "\"hsb\", \"duotone\") with its options (a bitmap halftone's angle: degrees, clockwise on "
+     "screen); returns the mode's name."},
     {"channels", img_bi_channels, "img:image?, space:str?, alpha:bool=false",
      "Split an image (default the composite) into channel images (space: default the mode's)."},
     {"merge", img_bi_merge, "channels:list, space:str=\"rgb\"",
