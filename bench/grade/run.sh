@@ -55,8 +55,8 @@ ours() {
     run "$GFX" grade "$SPEC" "$OUT/class" -j 2 --out "$OUT/res" --work "$OUT" -q
 }
 anchor() {
-    rm -rf "$OUT/work"; cp -r "$OUT/class" "$OUT/work"
-    run sh -c "ls -d '$OUT'/work/s* | xargs -P 2 -n 1 sh '$OUT/one.sh' '$GFX' '$OUT/ref/lab02.png'"
+    rm -rf "$OUT/copies"; cp -r "$OUT/class" "$OUT/copies"
+    run sh -c "ls -d '$OUT'/copies/s* | xargs -P 2 -n 1 sh '$OUT/one.sh' '$GFX' '$OUT/ref/lab02.png'"
 }
 printf '%-8s %8s %8s %10s %10s %9s\n' run wall_s cpu_s subs/s cpu_ms/sub peak_MiB
 k=0
