@@ -95,6 +95,12 @@ check '[ "$(grep -c "<testcase " one.xml)" = 5 ] && [ "$(grep -c "<failure " one
 expect_file one.csv "submission,score,max_score,run,the script runs,it saves lab02.png itself,the four houses,nothing else is drawn,the matrix of copy 3 is printed
 wrong_angle,13,20,ok,2,2,9,0,0"
 
+# Gradescope's way: one submission, --out the results folder
+mkdir -p autograder/submission
+cp "$C/wrong_angle/lab02.gfx" autograder/submission/
+expect_rc 0 "$GFX" grade "$SPEC" autograder/submission --out autograder/results --work "$OUT/work" -q
+check 'grep -q "^  \"score\": 13,$" autograder/results/results.json' "one submission: results.json at the top of --out"
+
 # {====== a batch: subtests, skipped and errors ======}
 expect_rc 0 "$GFX" grade "$SPEC" "$C/correct" "$C/endless_recursion" "$C/fake_report" \
     --work "$OUT/work" --out res -j 2 -q
