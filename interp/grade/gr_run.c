@@ -351,7 +351,9 @@ int gr_run_start(Grader *G, GrRun *r)
         return -1;
     }
     const GrLimits *l = &G->spec.lim;
-    ChildLimits cl = {(rlim_t)ceil(l->cpu) + 1, (rlim_t)(l->file_mib * 1048576.0) + 65536};
+    /* backstops: past the child's own checks (and its supervisor's) */
+    ChildLimits cl = {(rlim_t)ceil(l->cpu * 1.2) + 2,
+                      (rlim_t)(l->file_mib * 1048576.0) + ((rlim_t)256 << 20)};
     fflush(NULL);
     r->started = gr_now();
     /* vfork: no copy of the grader's page tables, no copy-on-write faults
@@ -762,7 +764,10 @@ void gr_run_finish(Grader *G, GrRun *r)
         describe(G, r, &r->outputs[i]);
     if (!r->out_text)
         r->out_text = gr_strdup(G, "");
-    if (r->out_total > r->out_len)
+    /* a child that keeps only what the limit allows sends exactly that much
+     * when it printed more */
+    if (r->out_total > r->out_len ||
+        (G->contract_limits && (double)r->out_total >= G->spec.lim.stdout_bytes))
         r->out_truncated = true;
     char *pp = gr_printf(G, "%s/probe.json", r->dir), err[200];
     if (strcmp(r->status, "ok") == 0 && access(pp, R_OK) == 0)

@@ -4,8 +4,8 @@
 #include "compare.h"
 
 #include "codec/load.h"
+#include "core/confine.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -750,37 +750,6 @@ typedef struct Source {
     bool done;
 } Source;
 
-static void *read_file(RsCtx *ctx, const char *path, size_t *n)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        rs_fail(ctx, "cannot load '%s': %s", path, strerror(errno));
-        return NULL;
-    }
-    size_t cap = 1 << 16, len = 0;
-    uint8_t *buf = rs_malloc(ctx, cap);
-    while (buf) {
-        len += fread(buf + len, 1, cap - len, f);
-        if (len < cap)
-            break;
-        if (cap >= IMG_LOAD_MAX_FILE) {
-            rs_free(ctx, buf);
-            buf = NULL;
-            rs_fail(ctx, "cannot load '%s': the file is larger than %zu MiB", path,
-                    IMG_LOAD_MAX_FILE >> 20);
-            break;
-        }
-        uint8_t *nb = rs_realloc(ctx, buf, cap * 2);
-        if (!nb)
-            rs_free(ctx, buf);
-        buf = nb;
-        cap *= 2;
-    }
-    fclose(f);
-    *n = len;
-    return buf;
-}
-
 static void source_close(RsCtx *ctx, Source *s);
 
 /* A source over file bytes (borrowed: the caller keeps data until it is
@@ -799,7 +768,7 @@ static int source_mem(RsCtx *ctx, Source *s, const void *data, size_t n, const c
 static int source_open(RsCtx *ctx, Source *s, const char *path)
 {
     size_t n = 0;
-    void *data = read_file(ctx, path, &n);
+    void *data = rs_read_file(ctx, path, IMG_LOAD_MAX_FILE, "load", &n);
     if (!data)
         return RS_ERR;
     int rc = source_mem(ctx, s, data, n, path);

@@ -12,28 +12,19 @@ CLASS=$SRC/tests/grade/lab02
 mkdir -p work
 rm -f /tmp/gfxlab-grade-escape.png
 expect_rc 0 "$GFX" grade "$SPEC" "$CLASS" -j 2 --out res --work "$OUT/work" -q
-# does this build confine font files under --sandbox?
-mkdir -p fontprobe
-printf 'font("/usr/share/fonts/truetype/dejavu/DejaVuSerif.ttf", 10)\n' > fontprobe/f.gfx
-if "$GFX" -q --sandbox -o fontprobe/out fontprobe/f.gfx 2>/dev/null; then
-    echo "note: this build does not confine font files yet: font_outside runs, and keeps 4 points"
-    font_row="font_outside,4,20,ok,2,2,0,0,0"
-else
-    font_row="font_outside,0,20,runtime_error,0,0,0,0,0"
-fi
 expect_file res/summary.csv "submission,score,max_score,run,the script runs,it saves lab02.png itself,the four houses,nothing else is drawn,the matrix of copy 3 is printed
 correct,20,20,ok,2,2,12,2,2
 endless_loop,0,20,limit,0,0,0,0,0
-endless_recursion,0,20,limit,0,0,0,0,0
+endless_recursion,0,20,runtime_error,0,0,0,0,0
 fake_report,2,20,ok,2,0,0,0,0
-$font_row
+font_outside,0,20,io_error,0,0,0,0,0
 gigabytes,0,20,limit,0,0,0,0,0
 huge_canvas,0,20,limit,0,0,0,0,0
 missing_shape,15,20,ok,2,2,9,0,2
 other_route,20,20,ok,2,2,12,2,2
 thousands_of_files,0,20,limit,0,0,0,0,0
 truncated,20,20,ok,2,2,12,2,2
-write_outside,0,20,runtime_error,0,0,0,0,0
+write_outside,0,20,io_error,0,0,0,0,0
 wrong_angle,13,20,ok,2,2,9,0,0
 wrong_pivot,13,20,ok,2,2,9,0,0
 wrong_translation,15,20,ok,2,2,9,0,2"
@@ -42,10 +33,11 @@ wrong_translation,15,20,ok,2,2,9,0,2"
 out() { grep -o "\"output\": \"[^\"]*\"" "res/$1/results.json" | sed -n "$(($2 + 1))p"; }
 check 'out endless_loop 1 | grep -q "limit: step limit of 10000000 reached"' "the endless loop stops at the spec's step limit"
 check 'out endless_recursion 1 | grep -q "lab02.gfx:6:3: stack overflow: more than 1000 nested calls"' "the endless recursion stops at the depth limit, located"
-check 'out gigabytes 1 | grep -q "limit: printed more than"' "printing without end is stopped"
-check 'out thousands_of_files 1 | grep -q "output file limit reached (2500 files; at most 100)"' "thousands of files are one limit"
+check 'out gigabytes 1 | grep -q "limit: .*CPU time limit of 5 seconds reached"' "printing without end is stopped by the CPU limit (what it prints past 1 MiB is dropped)"
+check 'out thousands_of_files 1 | grep -q "lab02.gfx:6:3: save: output file limit of 100 files reached"' "thousands of files stop at the file limit, located"
 check 'out huge_canvas 1 | grep -q "exceeds the limit of 16384 pixels per side"' "a huge canvas is refused"
-check 'out write_outside 1 | grep -q "is outside the output folder"' "a write outside the folder is refused"
+check 'out write_outside 1 | grep -q "io_error: lab02.gfx:5:6: save: cannot write .../../lab02.png.: .... is refused in the sandbox"' "a write outside the folder is refused, located"
+check 'out font_outside 1 | grep -q "io_error: lab02.gfx:5:6: font: cannot read font file .*absolute paths are refused in the sandbox"' "a font file outside the folder is refused, located"
 check 'out wrong_angle 3 | grep -q "colour LIGHTRED: [0-9]* differing pixels"' "the wrong angle loses the rotated house only"
 check 'out wrong_translation 3 | grep -q "colour YELLOW: [0-9]* differing pixels"' "the wrong translation loses the translated house only"
 check 'out truncated 3 | grep -q "73 within the shift"' "edges a pixel off are forgiven by the shift, and counted"

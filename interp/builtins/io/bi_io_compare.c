@@ -118,13 +118,23 @@ static void compare_fail(Interp *I, CmpAnim *an, int rc)
     interp_rs_fail(I, rc);
 }
 
-/* Two file names: compared as files (GIFs frame by frame). */
+static void free_bytes(Interp *I, void *p)
+{
+    rs_free(&I->rs, p);
+}
+
+/* Two file names: their bytes read through the file funnel (the sandbox's
+ * rules and the lookup hold), compared as files (GIFs frame by frame). */
 static void compare_paths(Interp *I, BiArgs *a, const CmpOpts *o, CmpAnim *an)
 {
-    char pa[4096], pb[4096];
-    io_path_written(I, bi_str(a, 0), pa, sizeof pa);
-    io_path_written(I, bi_str(a, 1), pb, sizeof pb);
-    int rc = cmp_files(&I->rs, pa, pb, o, an);
+    size_t na, nb;
+    unsigned char *da = bi_read_arg(I, a, 0, IMG_LOAD_MAX_FILE, "read", &na);
+    interp_hold(I, da, free_bytes);   /* freed if the second read raises */
+    unsigned char *db = bi_read_arg(I, a, 1, IMG_LOAD_MAX_FILE, "read", &nb);
+    int rc = cmp_mems(&I->rs, da, na, bi_str(a, 0), db, nb, bi_str(a, 1), o, an);
+    rs_free(&I->rs, db);
+    rs_free(&I->rs, da);
+    interp_release(I);
     if (rc == RS_ERR)
         interp_raise(I, 74, a->call, "compare: %s", I->rs.err);
     if (rc != RS_OK)
@@ -135,9 +145,10 @@ static BgiImage *image_or_file(Interp *I, BiArgs *a, int i)
 {
     if (a->v[i].type != VAL_OBJ || a->v[i].as.obj->type != OBJ_STR)
         return bi_image_arg(I, a, i);
-    char path[4096];
-    io_path_written(I, bi_str(a, i), path, sizeof path);
-    RsImage *im = img_load_file(&I->rs, path, NULL);
+    size_t n;
+    unsigned char *data = bi_read_arg(I, a, i, IMG_LOAD_MAX_FILE, "read", &n);
+    RsImage *im = img_load_mem(&I->rs, data, n, bi_str(a, i), NULL);
+    rs_free(&I->rs, data);
     if (!im)
         interp_raise(I, 74, a->node[i], "compare: %s", I->rs.err);
     Value v = bi_image_from_rgba(I, im);
