@@ -328,7 +328,6 @@ struct Grader {
     const char *work_root; /* --work, or NULL: $TMPDIR */
     const char *self;      /* this program, for the children */
     const char *gfxcc;     /* the C wrapper, or NULL when not found */
-    bool contract_limits;  /* the child takes --max-cpu and friends */
     /* state */
     char *work;            /* the temporary folder of all runs */
     GrSpec spec;

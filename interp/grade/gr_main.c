@@ -309,22 +309,6 @@ static char *find_gfxcc(Grader *G)
     return NULL;
 }
 
-/* Whether the child takes the CPU, stdout and file limits itself. */
-static bool child_has_limits(Grader *G)
-{
-    pid_t pid = fork();
-    if (pid == 0) {
-        int null = open("/dev/null", O_RDWR);
-        dup2(null, 0), dup2(null, 1), dup2(null, 2);
-        execl(G->self, G->self, "--max-cpu", "1", "--max-files", "1", "-e", "", (char *)NULL);
-        _exit(127);
-    }
-    int st = 0;
-    if (pid < 0 || waitpid(pid, &st, 0) < 0)
-        return false;
-    return WIFEXITED(st) && WEXITSTATUS(st) == 0;
-}
-
 static int make_work(Grader *G)
 {
     const char *root = G->work_root ? G->work_root : getenv("TMPDIR");
@@ -1029,7 +1013,6 @@ static int grade(Grader *G, const char *argv0)
         return rc;
     const char *slash = strrchr(G->spec_path, '/');
     G->title = slash ? slash + 1 : G->spec_path;
-    G->contract_limits = child_has_limits(G);
     const char *html = G->formats[GF_HTML];
     if (!G->out_dir && html && html[0] && strcmp(html, "-") != 0) {
         /* the report's pictures go beside it */

@@ -277,12 +277,10 @@ static void child_args(Grader *G, GrRun *r, Argv *a)
     if (l->pixels_mib > 0)
         argf(G, a, "--max-pixels", l->pixels_mib);
     argf(G, a, "--max-time", wall_net(l));
-    if (G->contract_limits || r->is_c) {
-        argf(G, a, "--max-cpu", l->cpu);
-        argf(G, a, "--max-stdout", l->stdout_bytes);
-        argf(G, a, "--max-files", l->files);
-        argf(G, a, "--max-file-mib", l->file_mib);
-    }
+    argf(G, a, "--max-cpu", l->cpu);
+    argf(G, a, "--max-stdout", l->stdout_bytes);
+    argf(G, a, "--max-files", l->files);
+    argf(G, a, "--max-file-mib", l->file_mib);
     if (G->spec.nprobes && !r->is_c) {
         for (int i = 0; i < G->spec.nprobes; i++) {
             arg(a, "--probe");
@@ -482,32 +480,6 @@ static void set_limit_hit(Grader *G, GrRun *r, const char *name, double value, c
     r->limit_value = value;
 }
 
-/* Reports of gfxlab before limits had their own status: recognise the
- * limit from the message. */
-static void legacy_limit(Grader *G, GrRun *r)
-{
-    static const struct {
-        const char *text, *name;
-    } known[] = {{"step limit of ", "steps"},
-                 {"time limit of ", "wall_time"},
-                 {"nested calls (raise it with --max-depth)", "depth"},
-                 {"out of memory: the script needs more than ", "memory"},
-                 {"pixels per side", "canvas_side"},
-                 {"MiB of pixels", "canvas_pixels"}};
-    if (!r->err_msg || strcmp(r->status, "runtime_error") != 0)
-        return;
-    for (size_t i = 0; i < sizeof known / sizeof *known; i++) {
-        if (!strstr(r->err_msg, known[i].text))
-            continue;
-        const char *d = strpbrk(r->err_msg, "0123456789");
-        free(r->status);
-        r->status = gr_strdup(G, "limit");
-        r->limit_name = gr_strdup(G, known[i].name);
-        r->limit_value = d ? strtod(d, NULL) : 0;
-        return;
-    }
-}
-
 static void read_error(Grader *G, GrRun *r, const GjVal *e)
 {
     if (gj_is_null(e))
@@ -580,8 +552,6 @@ static bool read_report(Grader *G, GrRun *r)
         if (!gj_is_null(lim)) {
             r->limit_name = gr_strdup(G, gj_str(gj_get(lim, "name"), "?"));
             r->limit_value = gj_num(gj_get(lim, "value"), 0);
-        } else if (!gj_get(j, "limit")) {
-            legacy_limit(G, r);
         }
         const GjVal *sg = gj_get(j, "signal");
         if (!gj_is_null(sg))
@@ -599,25 +569,6 @@ static bool read_report(Grader *G, GrRun *r)
     free(path);
     free(out);
     return ok;
-}
-
-/* Implicit outputs named on standard error by a gfxlab whose report does
- * not say ("gfxlab: wrote DIR/NAME.png"); a script cannot write there. */
-static void legacy_implicit(Grader *G, GrRun *r)
-{
-    char *out = gr_printf(G, "%s/out/", r->dir);
-    for (const char *p = r->err_text; p && (p = strstr(p, "gfxlab: wrote ")); p++) {
-        const char *path = p + 14, *end = strchr(path, '\n');
-        size_t n = end ? (size_t)(end - path) : strlen(path);
-        if (strncmp(path, out, strlen(out)) == 0 && n > strlen(out)) {
-            char *rel = gr_strndup(G, path + strlen(out), n - strlen(out));
-            for (int i = 0; i < r->noutputs; i++)
-                if (strcmp(r->outputs[i].path, rel) == 0)
-                    r->outputs[i].implicit = true;
-            free(rel);
-        }
-    }
-    free(out);
 }
 
 static uint32_t be32(const unsigned char *p)
@@ -757,8 +708,6 @@ void gr_run_finish(Grader *G, GrRun *r)
     from_wait(G, r, have);
     if (!r->status)
         r->status = gr_strdup(G, "runtime_error");
-    if (r->err_text)
-        legacy_implicit(G, r);
     check_files(G, r);
     for (int i = 0; i < r->noutputs; i++)
         describe(G, r, &r->outputs[i]);
@@ -766,8 +715,7 @@ void gr_run_finish(Grader *G, GrRun *r)
         r->out_text = gr_strdup(G, "");
     /* a child that keeps only what the limit allows sends exactly that much
      * when it printed more */
-    if (r->out_total > r->out_len ||
-        (G->contract_limits && (double)r->out_total >= G->spec.lim.stdout_bytes))
+    if (r->out_total > r->out_len || (double)r->out_total >= G->spec.lim.stdout_bytes)
         r->out_truncated = true;
     char *pp = gr_printf(G, "%s/probe.json", r->dir), err[200];
     if (strcmp(r->status, "ok") == 0 && access(pp, R_OK) == 0)

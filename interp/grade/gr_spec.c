@@ -568,9 +568,13 @@ int gr_spec_load(Grader *G, const char *path)
     }
     G->spec_interp = I;
     free(I->script_dir);
-    I->script_dir = strdup(sp->dir);
+    I->script_dir = gr_strdup(G, sp->dir);
     free(I->out_dir);
     I->out_dir = gr_printf(G, "%s/spec-out", G->work);
+    if (interp_set_files(I, I->out_dir, I->script_dir, false) != 0) {
+        free(text);
+        gr_oom(G);
+    }
     I->grade = sp;
     int rc = interp_run(I, path, text, len, false);
     free(text);
