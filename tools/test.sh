@@ -3,12 +3,14 @@
 # (unit tests, language tests, CLI tests, examples) with ctest.
 # Besides the build's packages the tests use headless Chromium (the web
 # page and grading report tests), tidy (HTML5 validation), ImageMagick (an
-# independent GIF reader), jq (reads the JSON reports), GNU parallel (grading
-# shards), xmllint (JUnit XML) and python3 (JSON checks), installed here when
-# missing.
+# independent GIF and sixel reader, screenshots), jq (reads the JSON reports),
+# GNU parallel (grading shards), xmllint (JUnit XML), python3 (JSON checks),
+# tmux (the REPL and --watch on a real terminal) and Xvfb with xdotool and
+# xwininfo (the --window test), installed here when missing.
 set -eu
 . "$(dirname "$0")/setup.sh"
 need_pkgs chromium /usr/bin/chromium  tidy tidy  imagemagick identify  jq jq \
-    parallel parallel  libxml2-utils xmllint  python3 python3
+    parallel parallel  libxml2-utils xmllint  python3 python3 \
+    tmux tmux  xvfb Xvfb  xdotool xdotool  x11-utils xwininfo
 cd "$GFX_BUILD"
 ctest --output-on-failure -j "$JOBS" "$@"
