@@ -6,7 +6,8 @@
 #
 # TARGET is script (the whole interpreter on scripts), png, gif, jpeg (the
 # image loaders), obj (the OBJ reader), font (FreeType through
-# runtime/text), compare (the image comparison, when built) or all.
+# runtime/text), compare (the image comparison: two images and the
+# options, or two image files, see tests/fuzz/fuzz_compare.c) or all.
 #
 # The working corpus of each target lives in build-fuzz/corpus/TARGET and
 # grows from run to run; each run first adds the seeds: the small files in
@@ -23,8 +24,7 @@ set -eu
 
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 FB=${GFX_FUZZ_BUILD:-$ROOT/build-fuzz}
-ALL="script png gif jpeg obj font"
-[ -f "$ROOT/tests/fuzz/fuzz_compare.c" ] && ALL="$ALL compare"
+ALL="script png gif jpeg obj font compare"
 
 usage() {
     echo "usage: sh tools/fuzz.sh TARGET SECONDS [libFuzzer options...]" >&2
