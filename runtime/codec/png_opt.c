@@ -436,8 +436,12 @@ static void z_free(voidpf op, voidpf p)
     rs_free(op, p);
 }
 
+#define Z_CHUNK ((size_t)64 << 10)
+#define Z_STOPPED (SIZE_MAX - 1)
+
 /* Deflate in[0..n) into out[0..cap). Returns the size, 0 if it does not fit
- * in cap (the trial is abandoned early), or SIZE_MAX when out of memory. */
+ * in cap (the trial is abandoned early), SIZE_MAX when out of memory, Z_STOPPED when a
+ * limit stopped the run (ctx says which). */
 static size_t z_run(RsCtx *ctx, const uint8_t *in, size_t n, Zcfg c, uint8_t *out, size_t cap)
 {
     z_stream z;
@@ -449,20 +453,30 @@ static size_t z_run(RsCtx *ctx, const uint8_t *in, size_t n, Zcfg c, uint8_t *ou
         return SIZE_MAX;
     size_t done = 0;
     int rc = Z_OK;
+    bool stopped = false;
     z.next_in = (Bytef *)in;
     z.next_out = out;
+    /* fed 64 KiB at a time so that the time limits are checked within a
+     * few milliseconds, also inside one long deflate (the work itself was
+     * counted by the caller) */
     while (rc == Z_OK) {
         size_t in_chunk = n - (size_t)(z.next_in - in);
-        z.avail_in = (uInt)(in_chunk > (1u << 30) ? (1u << 30) : in_chunk);
+        z.avail_in = (uInt)(in_chunk > Z_CHUNK ? Z_CHUNK : in_chunk);
         size_t room = cap - (size_t)(z.next_out - out);
         z.avail_out = (uInt)(room > (1u << 30) ? (1u << 30) : room);
         if (z.avail_out == 0)
             break;
+        if (rs_poll(ctx) != RS_OK) {
+            stopped = true;
+            break;
+        }
         bool last = z.avail_in == in_chunk;
         rc = deflate(&z, last ? Z_FINISH : Z_NO_FLUSH);
     }
     if (rc == Z_STREAM_END)
         done = (size_t)(z.next_out - out);
+    else if (stopped)
+        done = Z_STOPPED;
     deflateEnd(&z);
     return done;
 }
@@ -545,6 +559,8 @@ static int trial(Search *s, int ri, int filter, Zcfg cfg, bool ranking)
     size_t z = z_run(s->ctx, s->filt, len, cfg, s->zwork, cap);
     if (z == SIZE_MAX)
         return rs_fail(s->ctx, "out of memory");
+    if (z == Z_STOPPED)
+        return RS_STOP;
     if (z == 0)
         return RS_OK;
     size_t total = raw_overhead(r) + z;

@@ -1,0 +1,17 @@
+# The CPU limit reaches inside one long builtin: a PNG save of a large
+# noisy picture (a few seconds of deflate at the quick save's settings)
+# stops within 10% of the limit, by gfxlab's own check (not the system's
+# backstop, which comes later), and leaves no file, not even a temporary.
+. "$(dirname "$0")/lib.sh"
+rm -rf o
+expect_rc 70 "$GFX" -q --max-cpu 1 --report save.json -o o -e 'canvas(1500, 1000)
+add_noise(40)
+save("big.png")'
+check 'grep -q "^<-e>:3:1: error: CPU time limit of 1 seconds reached (raise it with --max-cpu)$" stderr.txt' \
+      "the save stops at the CPU limit: $(head -1 stderr.txt)"
+check '[ "$(jq -c "[.status, .limit, .outputs]" save.json)" = "[\"limit\",{\"name\":\"cpu_time\",\"value\":1},[]]" ]' \
+      "the report names the limit and lists no output"
+check '[ "$(jq ".cpu_seconds <= 1.1" save.json)" = true ]' \
+      "stopped within 10% of the limit ($(jq .cpu_seconds save.json) s)"
+check '[ -z "$(ls -A o)" ]' "nothing is left in the output folder"
+finish
