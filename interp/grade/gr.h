@@ -325,6 +325,7 @@ struct Grader {
     int tap_fd;            /* --format tap=fd:N, or -1 */
     int shard_k, shard_n;  /* 1-based; 0 = all */
     bool merge, quiet, keep, progress;
+    bool failed_io;    /* a submission named could not be read, or a result not written */
     const char *work_root; /* --work, or NULL: $TMPDIR */
     const char *self;      /* this program, for the children */
     const char *gfxcc;     /* the C wrapper, or NULL when not found */

@@ -40,7 +40,8 @@ static const char grade_usage[] =
     "  -q, --quiet           no progress line, no summary\n"
     "\n"
     "exit status: 0 graded (whatever the scores), 64 usage error, 65 the spec is\n"
-    "wrong, 70 the reference failed, 74 input/output error.\n";
+    "wrong, 70 the reference failed, 74 input/output error (a submission named\n"
+    "cannot be read, or a result cannot be written: the rest is still graded).\n";
 
 static const char *const format_names[GF_NFORMATS] = {"gradescope", "tap", "junit",
                                                        "json", "csv", "html"};
@@ -438,7 +439,10 @@ static void collect_one(Grader *G, const char *path, bool in_class)
     struct stat st;
     char *name = base_name(G, path);
     if (stat(path, &st) != 0) {
+        /* graded as 0 with the reason, and the grading exits 74 */
         snprintf(G->msg, sizeof G->msg, "cannot read '%s': %s", path, strerror(errno));
+        fprintf(stderr, "gfxlab grade: %s\n", G->msg);
+        G->failed_io = true;
         add_sub(G, path, name, NULL, G->msg);
     } else if (S_ISDIR(st.st_mode)) {
         int n;
@@ -609,10 +613,13 @@ static int run_reference(Grader *G)
 static void write_text_file(Grader *G, const char *path, const char *text, size_t n)
 {
     FILE *f = fopen(path, "wb");
-    if (!f || fwrite(text, 1, n, f) != n)
-        snprintf(G->msg, sizeof G->msg, "cannot write '%s'", path);
-    if (f)
-        fclose(f);
+    bool ok = f && fwrite(text, 1, n, f) == n;
+    if (f && fclose(f) != 0)
+        ok = false;
+    if (!ok) {
+        fprintf(stderr, "gfxlab grade: cannot write '%s': %s\n", path, strerror(errno));
+        G->failed_io = true;
+    }
 }
 
 typedef void (*SubWriter)(FILE *f, const GrSub *s);
@@ -624,12 +631,11 @@ static void write_sub_file(Grader *G, const GrSub *s, const char *name, SubWrite
     rs_ctx_init(&ctx);
     char *tmp;
     FILE *f = rs_atomic_open(&ctx, path, &tmp);
-    if (f) {
+    if (f)
         w(f, s);
-        if (rs_atomic_close(&ctx, f, tmp, path, !ferror(f)) != RS_OK)
-            fprintf(stderr, "gfxlab grade: %s\n", ctx.err);
-    } else {
+    if (!f || rs_atomic_close(&ctx, f, tmp, path, !ferror(f)) != RS_OK) {
         fprintf(stderr, "gfxlab grade: %s\n", ctx.err);
+        G->failed_io = true;
     }
     free(dir);
     free(path);
@@ -657,12 +663,12 @@ static void write_sub(Grader *G, GrSub *s)
 
 static void start_sub(Grader *G, GrSub *s, int index)
 {
-    if (s->infra_error)
-        return;
     char *dir = gr_sub_dir(G, s);
     if (dir && make_dirs(dir) != 0) {
+        /* its results cannot be written: said when they are */
+        if (!s->infra_error)
+            s->note = gr_printf(G, "cannot make the results folder '%s'", dir);
         s->infra_error = true;
-        s->note = gr_printf(G, "cannot make the results folder '%s'", dir);
     }
     free(dir);
     if (s->infra_error)
@@ -831,7 +837,7 @@ static int write_results(Grader *G)
     if (!chosen && !G->out_dir) {
         if (!G->quiet)
             print_summary(G);
-        return 0;
+        return G->failed_io ? 74 : 0;
     }
     int rc = 0;
     for (int k = 0; k < GF_NFORMATS; k++) {
@@ -849,7 +855,7 @@ static int write_results(Grader *G)
         }
         free(path);
     }
-    return rc;
+    return rc ? rc : G->failed_io ? 74 : 0;
 }
 
 /* {====== Merging shards ======} */

@@ -121,10 +121,20 @@ expect_rc 0 "$GFX" grade spec/print.grade.gfx subs/withlink $W --keep
 check '[ -n "$(find "$OUT/work" -name s.gfx)" ] && [ -z "$(find "$OUT/work" -name passwd.png)" ]' \
       "the script is copied into the run's folder, a link to a file outside is not"
 rm -rf "$OUT/work"/gfxlab-grade-*
-expect_rc 0 "$GFX" grade spec/print.grade.gfx subs/empty subs/many subs/nowhere $W
+# a submission named that does not exist is graded 0 with the reason, and
+# the grading exits 74 so that a typo on the command line is noticed
+expect_rc 74 "$GFX" grade spec/print.grade.gfx subs/empty subs/many subs/nowhere $W
 check 'grep -q "^empty: 0 / 9: the folder holds no script (.gfx, .c or .cpp)$" stdout.txt' "an empty folder"
 check 'grep -q "^many: 0 / 9: the folder holds several scripts (a.gfx, b.gfx)" stdout.txt' "several scripts"
 check 'grep -q "^nowhere: 0 / 9: cannot read .*subs/nowhere.: No such file or directory$" stdout.txt' "a missing submission"
+check 'grep -q "^gfxlab grade: cannot read .*subs/nowhere.: No such file or directory$" stderr.txt' "and it is said"
+expect_rc 74 "$GFX" grade spec/print.grade.gfx subs/nowhere subs/same $W --out missing -q
+check '[ "$(jq -r .tests[0].output missing/nowhere/results.json)" = "not run: cannot read '"'subs/nowhere'"': No such file or directory" ] && [ -s missing/same/results.json ]' \
+      "its results are written all the same, and the others' ($(jq -r .tests[0].output missing/nowhere/results.json))"
+# a results file that cannot be written is a non-zero exit
+mkdir -p blocked && : > blocked/same
+expect_rc 74 "$GFX" grade spec/print.grade.gfx subs/same $W --out blocked -q
+check 'grep -q "^gfxlab grade: cannot write .blocked/same/result.json.: " stderr.txt' "an unwritable result is said: $(head -1 stderr.txt)"
 # {====== wrong specs ======}
 printf 'reference("nope.gfx")\ntest("x", 1, runs())\n' > spec/bad1.grade.gfx
 expect_rc 74 "$GFX" grade spec/bad1.grade.gfx subs/same $W
