@@ -98,8 +98,11 @@ if(EDIT_LIBRARY AND EDIT_INCLUDE_DIR)
   target_link_libraries(gfx_interp PUBLIC ${EDIT_LIBRARY})
 endif()
 if(SDL2_FOUND)
-  target_compile_definitions(gfx_interp PRIVATE GFX_HAVE_SDL2=1)
-  target_link_libraries(gfx_interp PUBLIC SDL2::SDL2)
+  # opened with dlopen when a window is asked for (interp/window.c): only its headers here
+  target_compile_definitions(gfx_interp PRIVATE GFX_HAVE_SDL2=1 GFX_SDL2_SONAME="libSDL2-2.0.so.0")
+  target_include_directories(gfx_interp PRIVATE
+                             $<TARGET_PROPERTY:SDL2::SDL2,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_link_libraries(gfx_interp PUBLIC ${CMAKE_DL_LIBS})
   message(STATUS "SDL2 found: gfxlab --window is available")
 else()
   message(STATUS "SDL2 not found (Debian: libsdl2-dev): gfxlab is built without --window")

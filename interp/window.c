@@ -52,10 +52,86 @@ void win_free(GfxWindow *w)
 #include "preview.h"
 
 #include <SDL.h>
+#include <dlfcn.h>
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+
+/* {====== SDL2, loaded when a window is first asked for ======}
+ * Linked in, SDL2 and the 40-odd libraries it needs (X11, Wayland, sound)
+ * were loaded by every run of gfxlab, also the many short sandboxed runs of
+ * a grading, which then spent about 5 ms of CPU each on them. So it is
+ * opened with dlopen by win_open, and each function used here is called
+ * through this table (the macros below keep the SDL names at the calls). */
+#define SDL_FUNCS(X)                                                                         \
+    X(CreateRenderer) X(CreateTexture) X(CreateWindow) X(DestroyRenderer) X(DestroyTexture)  \
+    X(DestroyWindow) X(GetCurrentVideoDriver) X(GetDisplayUsableBounds) X(GetError)          \
+    X(GetTicks64) X(GetWindowDisplayIndex) X(Init) X(PollEvent) X(PushEvent) X(Quit)         \
+    X(RegisterEvents) X(RenderClear) X(RenderCopy) X(RenderPresent) X(RenderSetIntegerScale) \
+    X(RenderSetLogicalSize) X(SetHint) X(SetRenderDrawColor) X(SetTextureBlendMode)          \
+    X(SetWindowPosition) X(SetWindowSize) X(SetWindowTitle) X(ShowWindow) X(UpdateTexture)   \
+    X(WaitEventTimeout)
+
+static struct {
+#define SDL_FIELD(f) __typeof__(&SDL_##f) f;
+    SDL_FUNCS(SDL_FIELD)
+#undef SDL_FIELD
+} sdl;
+
+/* Open SDL2 once (win_open is called by the main thread only). */
+static bool sdl_load(char *err, size_t cap)
+{
+    static bool loaded;
+    if (loaded)
+        return true;
+    void *h = dlopen(GFX_SDL2_SONAME, RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+        snprintf(err, cap, "cannot open a window: %s", dlerror());
+        return false;
+    }
+#define SDL_BIND(f)                                                                        \
+    if (!(*(void **)&sdl.f = dlsym(h, "SDL_" #f))) {                                       \
+        snprintf(err, cap, "cannot open a window: %s has no SDL_%s", GFX_SDL2_SONAME, #f); \
+        dlclose(h);                                                                        \
+        return false;                                                                      \
+    }
+    SDL_FUNCS(SDL_BIND)
+#undef SDL_BIND
+    loaded = true;
+    return true;
+}
+
+#define SDL_CreateRenderer sdl.CreateRenderer
+#define SDL_CreateTexture sdl.CreateTexture
+#define SDL_CreateWindow sdl.CreateWindow
+#define SDL_DestroyRenderer sdl.DestroyRenderer
+#define SDL_DestroyTexture sdl.DestroyTexture
+#define SDL_DestroyWindow sdl.DestroyWindow
+#define SDL_GetCurrentVideoDriver sdl.GetCurrentVideoDriver
+#define SDL_GetDisplayUsableBounds sdl.GetDisplayUsableBounds
+#define SDL_GetError sdl.GetError
+#define SDL_GetTicks64 sdl.GetTicks64
+#define SDL_GetWindowDisplayIndex sdl.GetWindowDisplayIndex
+#define SDL_Init sdl.Init
+#define SDL_PollEvent sdl.PollEvent
+#define SDL_PushEvent sdl.PushEvent
+#define SDL_Quit sdl.Quit
+#define SDL_RegisterEvents sdl.RegisterEvents
+#define SDL_RenderClear sdl.RenderClear
+#define SDL_RenderCopy sdl.RenderCopy
+#define SDL_RenderPresent sdl.RenderPresent
+#define SDL_RenderSetIntegerScale sdl.RenderSetIntegerScale
+#define SDL_RenderSetLogicalSize sdl.RenderSetLogicalSize
+#define SDL_SetHint sdl.SetHint
+#define SDL_SetRenderDrawColor sdl.SetRenderDrawColor
+#define SDL_SetTextureBlendMode sdl.SetTextureBlendMode
+#define SDL_SetWindowPosition sdl.SetWindowPosition
+#define SDL_SetWindowSize sdl.SetWindowSize
+#define SDL_SetWindowTitle sdl.SetWindowTitle
+#define SDL_ShowWindow sdl.ShowWindow
+#define SDL_UpdateTexture sdl.UpdateTexture
+#define SDL_WaitEventTimeout sdl.WaitEventTimeout
 
 /* Frames handed over by win_show, waiting for the window's thread. */
 typedef struct Mailbox {
@@ -371,6 +447,8 @@ static void *window_main(void *ud)
 
 GfxWindow *win_open(const char *name, const char *save_dir, char *err, size_t cap)
 {
+    if (!sdl_load(err, cap))
+        return NULL;
     GfxWindow *w = calloc(1, sizeof *w);
     if (!w) {
         snprintf(err, cap, "out of memory");
