@@ -491,6 +491,9 @@ static void on_signal(int sig)
         tc_console_flush();
         tc_finish();
     }
+    /* in bwrap's sandbox the supervisor sees only bwrap's exit status
+     * 128 + sig: the status channel says that it was a signal */
+    status_line("signal\t%d", sig);
     signal(sig, SIG_DFL);
     raise(sig);
 }

@@ -352,6 +352,19 @@ static bool status_limit(const char *status, CcResult *r)
     return true;
 }
 
+/* The signal that killed the program inside bwrap (which exits 128 + sig
+ * then), as the program's runtime said on the status channel; 0 if none. */
+static int status_signal(const char *status, int st)
+{
+    if (!WIFEXITED(st) || WEXITSTATUS(st) <= 128)
+        return 0;
+    int sig = WEXITSTATUS(st) - 128;
+    for (const char *l = status; (l = strstr(l, "signal\t")) != NULL; l++)
+        if ((l == status || l[-1] == '\n') && atoi(l + 7) == sig)
+            return sig;
+    return 0;
+}
+
 static void set_limit_result(CcResult *r, const char *name, double v, const char *msg)
 {
     r->status = "limit";
@@ -374,8 +387,8 @@ static void judge(const CcOptions *o, int st, bool timed_out, Pump *p)
     } else if (status_limit(p->status, r)) {
         r->status = "limit";
         r->exit_code = CC_RUNTIME;
-    } else if (WIFSIGNALED(st)) {
-        int sig = WTERMSIG(st);
+    } else if (WIFSIGNALED(st) || status_signal(p->status, st) > 0) {
+        int sig = WIFSIGNALED(st) ? WTERMSIG(st) : status_signal(p->status, st);
         if ((sig == SIGKILL || sig == SIGXCPU) && o->lim.cpu_seconds > 0 &&
             r->cpu_seconds >= o->lim.cpu_seconds) {
             snprintf(msg, sizeof msg, "CPU time limit reached (%g s)", o->lim.cpu_seconds);

@@ -47,6 +47,32 @@ expect_rc 0 sh -c "\"$GFX\" grade \"$C/spec/c.grade.gfx\" sneaky --work \"$OUT/w
 check '! grep -q "everything\|all passed" sneaky.tap && grep -q "^not ok 2 - the four houses$" sneaky.tap' \
       "nothing the program writes reaches the grader's TAP on descriptor 3"
 check '[ "$(grep -c "^TAP version 14$" sneaky.tap)" = 1 ]' "one TAP stream, the grader's"
+# a program killed by a signal (in bwrap's sandbox, whose own exit status
+# is 128 + the signal) is graded as killed, and the signal is named
+mkdir -p crash
+cat > crash/lab02.c <<'C'
+#include <graphics.h>
+#include <signal.h>
+#include <unistd.h>
+int main(void)
+{
+    int gd = DETECT, gm;
+    initgraph(&gd, &gm, "");
+    line(0, 0, 100, 100);
+    kill(getpid(), SIGSEGV);
+    return 0;
+}
+C
+expect_rc 0 "$GFX" grade "$C/spec/c.grade.gfx" crash --work "$OUT/work" --out crashed -q
+check '[ "$(jq -r .tests[0].output crashed/crash/results.json)" = "signal: the program was killed by SEGV (Segmentation fault)" ]' \
+      "a crash is graded as a signal ($(jq -r .tests[0].output crashed/crash/results.json))"
+check 'grep -q "^crash,0,16,signal," crashed/summary.csv' "and scores 0"
+# a program that exits with such a status itself is not taken for a crash
+mkdir -p exit139
+printf '#include <graphics.h>\n#include <stdlib.h>\nint main(void) { int gd = DETECT, gm; initgraph(&gd, &gm, ""); exit(139); }\n' > exit139/lab02.c
+expect_rc 0 "$GFX" grade "$C/spec/c.grade.gfx" exit139 --work "$OUT/work" --out crashed -q
+check '[ "$(jq -r .tests[0].output crashed/exit139/results.json)" = "runtime_error: the program exited with status 139" ]' \
+      "exit(139) is an exit status ($(jq -r .tests[0].output crashed/exit139/results.json))"
 # without gfxcc beside gfxlab or on PATH
 mkdir -p alone
 cp "$GFX" alone/gfxlab
