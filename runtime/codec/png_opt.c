@@ -394,11 +394,15 @@ static uint64_t score_entropy(const uint8_t *d, size_t n)
 
 /* Build the filtered stream (filter byte + row) under strategy st, and the
  * per-row types. tmp holds 5 rows; zero is one zero row. */
-static void filter_image(const Raw *r, int st, uint8_t *out, uint8_t *types, uint8_t *tmp,
-                         const uint8_t *zero)
+static void filter_image(RsCtx *ctx, const Raw *r, int st, uint8_t *out, uint8_t *types,
+                         uint8_t *tmp, const uint8_t *zero)
 {
     size_t n = r->rowbytes;
     for (int y = 0; y < r->h; y++) {
+        /* the time limits are polled here too; a stop leaves the stream
+         * half done, and the search ends at its next check (search_run) */
+        if ((y & 15) == 0 && rs_poll(ctx) != RS_OK)
+            return;
         const uint8_t *cur = r->rows + (size_t)y * n, *prev = y ? cur - n : zero;
         uint8_t *o = out + (size_t)y * (n + 1);
         int best = st < 5 ? st : 0;
@@ -550,6 +554,8 @@ static int trial(Search *s, int ri, int filter, Zcfg cfg, bool ranking)
 {
     const Raw *r = &s->raws[ri];
     size_t len = (size_t)r->h * (r->rowbytes + 1);
+    if (s->ctx->stopped)
+        return RS_STOP;   /* the stream may be half filtered */
     size_t cap = trial_cap(s, r, ranking);
     if (cap == 0)
         return RS_OK;
@@ -583,7 +589,7 @@ static int trial(Search *s, int ri, int filter, Zcfg cfg, bool ranking)
  * gave the same per-row choice (nothing new to try). */
 static int prepare(Search *s, int ri, int f, bool dedup)
 {
-    filter_image(&s->raws[ri], f, s->filt, s->types[f], s->tmp, s->zero);
+    filter_image(s->ctx, &s->raws[ri], f, s->filt, s->types[f], s->tmp, s->zero);
     if (!dedup)
         return 1;
     for (int g = 0; g < f; g++)
@@ -789,6 +795,8 @@ static int search_run(Search *s, int effort, uint8_t **out, size_t *n, PngOptInf
         rc = stage1(s, effort);
     if (rc == RS_OK)
         rc = stage2(s, effort);
+    if (rc == RS_OK && s->ctx->stopped)
+        rc = RS_STOP;   /* stopped in a step that does not say so (filter_image) */
     if (rc == RS_OK && s->best == SIZE_MAX)
         rc = rs_fail(s->ctx, "PNG encoding failed");
     if (rc == RS_OK)
