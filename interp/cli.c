@@ -8,6 +8,7 @@
 #include "diag.h"
 #include "grade/grade.h"
 #include "interp.h"
+#include "version.h"
 #include "codec/png_io.h"
 #include "view.h"
 #include "window.h"
@@ -33,6 +34,7 @@ static const char usage_text[] =
     "       gfxlab grade SPEC SUB...   grade submissions (gfxlab grade --help)\n"
     "\n"
     "options:\n"
+    "  -e CODE             run CODE instead of a script file\n"
     "  -o, --out DIR       write output files to DIR (created if missing; default: .)\n"
     "  -D NAME=VALUE       define NAME for the script; a top-level 'let NAME = ...'\n"
     "                      keeps this value (VALUE: number, true/false, #colour or text)\n"
@@ -69,7 +71,7 @@ static const char usage_text[] =
     "  --list-builtins     list every builtin function (--markdown for docs/builtins.md)\n"
     "  -q, --quiet         no notes on standard error\n"
     "  -h, --help          this help\n"
-    "  --version           print the version\n"
+    "  --version           print the version and the libraries it was built with\n"
     "\n"
     "exit status: 0 ok, 64 usage error, 65 syntax error, 70 runtime error or limit,\n"
     "74 input/output error.\n"
@@ -782,7 +784,7 @@ int gfx_main(int argc, char **argv)
             return EXIT_OK;
         }
         if (strcmp(argv[i], "--version") == 0) {
-            printf("gfxlab %s\n", GFX_VERSION);
+            gfx_write_version(stdout);
             return EXIT_OK;
         }
     }

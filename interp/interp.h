@@ -300,10 +300,12 @@ _Noreturn void interp_rs_fail(Interp *I, int rc);
  * sandbox applies the sandbox's rules. 0, or -1 when out of memory. */
 int interp_set_files(Interp *I, const char *out_dir, const char *script_dir, bool sandbox);
 
-/* The folder of the sample images (coffee.png, astronaut.png): $GFX_SAMPLES,
- * else the installed folder, else the source tree's examples/data; NULL if
- * none exists. */
-const char *interp_samples_dir(void);
+/* The folder of the sample images (coffee.png, astronaut.png) into buf:
+ * $GFX_SAMPLES; else, for a gfxlab in a build tree, its source tree's
+ * examples/data; else the installed folder beside the running program
+ * (share/gfxlab/samples, wherever the installed tree is), else where the
+ * build meant to install it. false if there is none. */
+bool interp_samples_dir(char *buf, size_t cap);
 
 /* Reset the graphics state to its defaults for the current canvas size. */
 void interp_reset_state(Interp *I);

@@ -36,6 +36,12 @@ bool win_is_open(GfxWindow *w)
     return false;
 }
 
+bool win_sdl_version(int version[3])
+{
+    (void)version;
+    return false;
+}
+
 void win_wait(GfxWindow *w)
 {
     (void)w;
@@ -61,9 +67,10 @@ void win_free(GfxWindow *w)
 /* {====== SDL2, loaded when a window is first asked for ======}
  * Linked in, SDL2 and the 40-odd libraries it needs (X11, Wayland, sound)
  * were loaded by every run of gfxlab, also the many short sandboxed runs of
- * a grading, which then spent about 5 ms of CPU each on them. So it is
- * opened with dlopen by win_open, and each function used here is called
- * through this table (the macros below keep the SDL names at the calls). */
+ * a grading, which then spent about 8 ms of CPU each on them. So it is
+ * opened with dlopen by win_open (and by --version, which names the loaded
+ * SDL2's version), and each function used here is called through this
+ * table (the macros below keep the SDL names at the calls). */
 #define SDL_FUNCS(X)                                                                         \
     X(CreateRenderer) X(CreateTexture) X(CreateWindow) X(DestroyRenderer) X(DestroyTexture)  \
     X(DestroyWindow) X(GetCurrentVideoDriver) X(GetDisplayUsableBounds) X(GetError)          \
@@ -71,7 +78,7 @@ void win_free(GfxWindow *w)
     X(RegisterEvents) X(RenderClear) X(RenderCopy) X(RenderPresent) X(RenderSetIntegerScale) \
     X(RenderSetLogicalSize) X(SetHint) X(SetRenderDrawColor) X(SetTextureBlendMode)          \
     X(SetWindowPosition) X(SetWindowSize) X(SetWindowTitle) X(ShowWindow) X(UpdateTexture)   \
-    X(WaitEventTimeout)
+    X(WaitEventTimeout) X(GetVersion)
 
 static struct {
 #define SDL_FIELD(f) __typeof__(&SDL_##f) f;
@@ -132,6 +139,7 @@ static bool sdl_load(char *err, size_t cap)
 #define SDL_ShowWindow sdl.ShowWindow
 #define SDL_UpdateTexture sdl.UpdateTexture
 #define SDL_WaitEventTimeout sdl.WaitEventTimeout
+#define SDL_GetVersion sdl.GetVersion
 
 /* Frames handed over by win_show, waiting for the window's thread. */
 typedef struct Mailbox {
@@ -444,6 +452,17 @@ static void *window_main(void *ud)
 }
 
 /* {====== The caller's side ======} */
+
+bool win_sdl_version(int version[3])
+{
+    char err[300];
+    if (!sdl_load(err, sizeof err))
+        return false;
+    SDL_version v;
+    SDL_GetVersion(&v);
+    version[0] = v.major, version[1] = v.minor, version[2] = v.patch;
+    return true;
+}
 
 GfxWindow *win_open(const char *name, const char *save_dir, char *err, size_t cap)
 {

@@ -28,6 +28,10 @@ typedef struct GfxWindow GfxWindow;
 /* True if this build has SDL2. */
 bool win_supported(void);
 
+/* The version of the SDL2 library that would be loaded (major, minor,
+ * patch); false when the build has none or it cannot be loaded. */
+bool win_sdl_version(int version[3]);
+
 /* Open a window named after name, saving into save_dir ("" = the current
  * folder). NULL with a reason in err when it cannot be opened. It appears
  * with the first picture. */
