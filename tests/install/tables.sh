@@ -1,8 +1,8 @@
 #!/bin/bash
 # tables.sh BUILD SRC OUT: the manual page and the completion follow the
 # programs' tables, subcommands included. gfxman is run on a gfxlab whose
-# --help has two subcommands more (compare, grade, each with a --help of
-# its own): both appear in gfxlab(1) with their options, without a man
+# --help has two subcommands of its own (compare, grade, each with a --help
+# of its own, in place of the real ones where the build has them): both appear in gfxlab(1) with their options, without a man
 # warning, and complete, as do their options and option arguments.
 set -u
 BUILD=$(cd "$1" && pwd) SRC=$2 OUT=$3
@@ -13,9 +13,9 @@ cat > "$OUT/bin/gfxlab" <<SH
 #!/bin/sh
 case "\$1 \${2:-}" in
 "--help ")
-    "$BUILD/gfxlab" --help | awk 'NR == 4 {
+    "$BUILD/gfxlab" --help | awk '/^ +gfxlab (compare|grade) / { next } { print } NR == 3 {
         print "       gfxlab compare A B [options]   compare two pictures"
-        print "       gfxlab grade SPEC SUBMISSION...   grade submissions" } { print }' ;;
+        print "       gfxlab grade SPEC SUBMISSION...   grade submissions" }' ;;
 "compare --help")
     printf '%s\n' 'usage: gfxlab compare A B [options]' '' 'Compare two pictures.' '' 'options:' \\
         '  --tolerance N   channel difference allowed' '  --diff FILE     write the differences' \\
