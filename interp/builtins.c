@@ -5,6 +5,7 @@
 #include "bgi/bgi.h"
 #include "eval.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -72,12 +73,7 @@ typedef struct BiRegistry {
 
 static uint32_t name_hash(const char *s)
 {
-    uint32_t h = 2166136261u;
-    for (; *s; s++) {
-        h ^= (uint8_t)*s;
-        h *= 16777619u;
-    }
-    return h;
+    return val_hash(s, strlen(s));
 }
 
 static void hash_put(void **table, int size, const char *name, void *entry,
@@ -516,6 +512,10 @@ static void check_type(Interp *I, BiArgs *a, int i, const BiParam *p)
             if (isnan(v->as.num))
                 bi_arg_error(I, a, i, "number expected, got nan");
             v->as.num = bi_to_int(v->as.num);
+            /* as C converts to int, where C is defined: an int parameter
+             * holds a value that any (int) cast in a binding can take */
+            if (!(v->as.num >= INT_MIN && v->as.num <= INT_MAX))
+                bi_arg_error(I, a, i, "number out of range, got %g", v->as.num);
         }
         return;
     }

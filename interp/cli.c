@@ -19,6 +19,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -67,11 +68,14 @@ static const char usage_text[] =
     "                      (default: all; [sandbox] and --report: 1048576)\n"
     "  --max-files N       files the run may write (default: any; [sandbox] 256)\n"
     "  --max-file-mib MIB  their total size (default: any; [sandbox] 64)\n"
+    "  --max-string MIB    longest string, in MiB (default and maximum 1024)\n"
+    "  --max-list N        most items in a list (default and maximum 268435456)\n"
     "other:\n"
     "  --list-builtins     list every builtin function (--markdown for docs/builtins.md)\n"
     "  -q, --quiet         no notes on standard error\n"
     "  -h, --help          this help\n"
     "  --version           print the version and the libraries it was built with\n"
+    "  --fail-alloc N      for testing: make allocation N of the run fail (out of memory)\n"
     "\n"
     "exit status: 0 ok, 64 usage error, 65 syntax error, 70 runtime error or limit,\n"
     "74 input/output error.\n"
@@ -127,8 +131,14 @@ static int parse_limit(Options *o, const char *opt, const char *val)
         l->max_files = (long)d;
     else if (strcmp(opt, "--max-file-mib") == 0 && parse_number(val, 1.0 / (1 << 20), 1 << 24, &d))
         l->max_file_bytes = (uint64_t)(d * (1 << 20) + 0.5);
+    else if (strcmp(opt, "--max-string") == 0 && parse_number(val, 1.0 / (1 << 20), 1024, &d))
+        l->max_string = (size_t)(d * (1 << 20));
+    else if (strcmp(opt, "--max-list") == 0 && parse_number(val, 1, GFX_MAX_LIST, &d))
+        l->max_list = (int)d;
     else if (strcmp(opt, "--frame") == 0 && parse_number(val, 0, 1e9, &d))
         o->frame = (long)d;
+    else if (strcmp(opt, "--fail-alloc") == 0 && parse_number(val, 1, 1e18, &d))
+        o->fail_alloc = (uint64_t)d;
     else
         return bad_usage(o, "bad value for option: %s", opt);
     return 0;
@@ -180,7 +190,8 @@ static int parse_option(Options *o, int argc, char **argv, int *i)
             return rc;
     } else if (strncmp(a, "-D", 2) == 0) {
         return parse_define(o, a + 2);
-    } else if (strncmp(a, "--max-", 6) == 0 || strcmp(a, "--frame") == 0) {
+    } else if (strncmp(a, "--max-", 6) == 0 || strcmp(a, "--frame") == 0 ||
+               strcmp(a, "--fail-alloc") == 0) {
         int rc = parse_limit(o, a, next);
         if (rc)
             return rc;
@@ -363,8 +374,10 @@ static Value define_value(Interp *I, const char *s)
     return val_cstr(I, s);
 }
 
-static void apply_defines(Interp *I, const Options *o)
+/* -D definitions, run inside interp_pcall (they allocate). */
+static void apply_defines(Interp *I, void *ud)
 {
+    const Options *o = ud;
     for (int i = 0; i < o->ndefs; i++) {
         char name[128];
         size_t n = (size_t)(o->defs[i].value - 1 - o->defs[i].name);
@@ -645,6 +658,7 @@ static int out_close(void *cookie)
 
 typedef struct Job {
     Options *o;
+    size_t stack;           /* bytes of C stack the job runs on */
     int rc;
 } Job;
 
@@ -684,7 +698,10 @@ int cli_setup(Interp *I, const Options *o)
     bi_anim_set_frame(I, o->frame);
     if (!o->quiet && isatty(2))
         bi_anim_set_progress(I, anim_progress, NULL);
-    apply_defines(I, o);
+    if (interp_pcall(I, apply_defines, (void *)o) != 0) {
+        diag_print(stderr, &I->err);
+        return I->err.code;
+    }
     return 0;
 }
 
@@ -713,7 +730,7 @@ int cli_run_script(Interp *I, const Options *o)
     return run_file(I, o);
 }
 
-static int run_job(Options *o)
+static int run_job(Options *o, size_t stack)
 {
     if (o->watch)
         return cli_watch(o);
@@ -723,6 +740,12 @@ static int run_job(Options *o)
             cli_result_finish(o, NULL, EXIT_RUNTIME, 0);
         return run_error(NULL, EXIT_RUNTIME, "out of memory");
     }
+    /* calls stop with an error while 8 MiB of the stack are left for the
+     * deepest builtin (codecs, FreeType) rather than overflow it */
+    I->stack_base = interp_stack_here();
+    I->stack_room = stack > ((size_t)16 << 20) ? stack - ((size_t)8 << 20) : stack / 2;
+    if (o->fail_alloc)
+        I->fail_at = I->alloc_count + o->fail_alloc;
     OutCount oc = {stdout, 0, o->lim.max_stdout};
     cookie_io_functions_t io = {NULL, out_write, NULL, out_close};
     FILE *out = fopencookie(&oc, "w", io);
@@ -740,6 +763,9 @@ static int run_job(Options *o)
                 (unsigned long long)oc.limit, (unsigned long long)oc.total);
     if (o->result_fd >= 0)
         cli_result_finish(o, I, rc, oc.total);
+    if (o->fail_alloc && I->alloc_count < I->fail_at) /* where a sweep ends (tests/oom) */
+        fprintf(stderr, "gfxlab: --fail-alloc: the run made %llu allocations\n",
+                (unsigned long long)(o->fail_alloc - (I->fail_at - I->alloc_count)));
     interp_free(I);
     if (out)
         fclose(out);
@@ -749,7 +775,7 @@ static int run_job(Options *o)
 static void *job_thread(void *ud)
 {
     Job *j = ud;
-    j->rc = run_job(j->o);
+    j->rc = run_job(j->o, j->stack);
     return NULL;
 }
 
@@ -759,7 +785,7 @@ int cli_run(Options *o)
      * depth limit (the memory is reserved, and used only if needed). */
     int depth = o->lim.max_depth ? o->lim.max_depth : GFX_DEFAULT_DEPTH;
     size_t stack = ((size_t)64 << 20) + (size_t)depth * 16384;
-    Job job = {o, 0};
+    Job job = {o, stack, 0};
     pthread_attr_t attr;
     pthread_t th;
     if (pthread_attr_init(&attr) == 0 && pthread_attr_setstacksize(&attr, stack) == 0 &&
@@ -768,7 +794,9 @@ int cli_run(Options *o)
         pthread_attr_destroy(&attr);
         return job.rc;
     }
-    return run_job(o);
+    struct rlimit rl; /* no thread: the main thread's stack */
+    bool known = getrlimit(RLIMIT_STACK, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY;
+    return run_job(o, known ? (size_t)rl.rlim_cur : ((size_t)8 << 20));
 }
 
 int gfx_main(int argc, char **argv)

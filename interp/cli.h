@@ -42,6 +42,7 @@ typedef struct Options {
     const char *preview;    /* --preview FILE: rewrite this PNG instead */
     char usage[300];        /* the message of a usage error */
     int result_fd;          /* the supervised child's pipe to its parent, or -1 */
+    uint64_t fail_alloc;    /* --fail-alloc N: allocation N fails (testing), 0 = none */
 } Options;
 
 /* The program: parse argv, run, return the exit status. */

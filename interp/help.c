@@ -396,11 +396,34 @@ static void help_builtin(Interp *I, FILE *f, const Builtin *b)
         quote_section(f, &s, b->name);
 }
 
+typedef struct FormatCall {
+    StrBuf *b;
+    Value v;
+} FormatCall;
+
+static void format_call(Interp *I, void *ud)
+{
+    FormatCall *c = ud;
+    val_format_brief(I, c->b, c->v, 200);
+}
+
+/* The first 200 bytes or so of v as the language prints it. Help runs
+ * between statements, outside any error boundary, and formatting may reach
+ * the step limit or run out of memory: then the message says so instead. */
+static void format_value(Interp *I, StrBuf *b, Value v)
+{
+    FormatCall c = {b, v};
+    if (interp_pcall(I, format_call, &c) == 0)
+        return;
+    b->len = 0;
+    sb_printf(b, "(not shown: %s)", I->err.msg);
+}
+
 static void help_const(Interp *I, FILE *f, const BiConst *c)
 {
     StrBuf b;
     sb_init(&b);
-    val_format(&b, c->value, true);
+    format_value(I, &b, c->value);
     if (c->value.type == VAL_COLOR && c->value.as.color.index != COLOR_RGB)
         sb_printf(&b, " (palette entry %d, #%02x%02x%02x)", c->value.as.color.index,
                   c->value.as.color.r, c->value.as.color.g, c->value.as.color.b);
@@ -463,7 +486,7 @@ static bool help_global(Interp *I, FILE *f, const char *name)
         }
         StrBuf b;
         sb_init(&b);
-        val_format(&b, v, true);
+        format_value(I, &b, v);
         fprintf(f, "%s\n  a variable (%s): %.200s%s\n", name, val_type_name(v), b.s ? b.s : "",
                 b.len > 200 ? "..." : "");
         sb_free(&b);

@@ -78,6 +78,7 @@ Obj *gfx_new_obj(Interp *I, ObjType t, size_t n)
     Obj *o = gfx_alloc(I, n);
     o->type = (uint8_t)t;
     o->marked = 0;
+    o->walk = 0;
     o->size = n;
     o->next = I->objects;
     I->objects = o;
@@ -91,9 +92,44 @@ static void *rs_alloc_hook(void *ud, void *p, size_t osize, size_t nsize)
     return interp_alloc(ud, p, osize, nsize);
 }
 
-/* {====== GC ======} */
+/* {====== GC ======}
+ * Marking is iterative: a marked object whose children are still to be
+ * marked waits on the gray stack, so a list nested millions deep marks
+ * without growing the C stack. The gray stack grows through the funnel but
+ * never raises: when it cannot grow, the object stays marked but unscanned,
+ * and the heap is scanned again for such objects until none is left. A
+ * collection therefore never fails. */
 
-static void mark_value(Interp *I, Value v);
+static bool has_children(const Obj *o)
+{
+    return o->type == OBJ_LIST || o->type == OBJ_TUPLE || o->type == OBJ_NATIVE;
+}
+
+static void mark_obj(Interp *I, Obj *o)
+{
+    if (o->marked)
+        return;
+    o->marked = 1;
+    if (!has_children(o))
+        return;
+    if (I->ngray == I->cap_gray) {
+        size_t ncap = I->cap_gray ? I->cap_gray * 2 : 1024;
+        Obj **g = interp_alloc(I, I->gray, sizeof(Obj *) * I->cap_gray, sizeof(Obj *) * ncap);
+        if (!g) {
+            I->gray_overflow = true;
+            return;
+        }
+        I->gray = g;
+        I->cap_gray = ncap;
+    }
+    I->gray[I->ngray++] = o;
+}
+
+static void mark_value(Interp *I, Value v)
+{
+    if (v.type == VAL_OBJ)
+        mark_obj(I, v.as.obj);
+}
 
 static void mark_values(Interp *I, const Value *v, size_t n)
 {
@@ -101,20 +137,37 @@ static void mark_values(Interp *I, const Value *v, size_t n)
         mark_value(I, v[i]);
 }
 
-static void mark_value(Interp *I, Value v)
+/* Mark the children of a marked object. */
+static void scan_obj(Interp *I, Obj *o)
 {
-    if (v.type != VAL_OBJ || v.as.obj->marked)
-        return;
-    Obj *o = v.as.obj;
-    o->marked = 1;
     switch (o->type) {
-    case OBJ_LIST: mark_values(I, AS_LIST(v)->items, (size_t)AS_LIST(v)->len); break;
-    case OBJ_TUPLE: mark_values(I, AS_TUPLE(v)->items, (size_t)AS_TUPLE(v)->len); break;
+    case OBJ_LIST: mark_values(I, ((ObjList *)o)->items, (size_t)((ObjList *)o)->len); break;
+    case OBJ_TUPLE: mark_values(I, ((ObjTuple *)o)->items, (size_t)((ObjTuple *)o)->len); break;
     case OBJ_NATIVE:
-        if (AS_NATIVE(v)->kind->mark)
-            AS_NATIVE(v)->kind->mark(I, AS_NATIVE(v)->data);
+        if (((ObjNative *)o)->kind->mark)
+            ((ObjNative *)o)->kind->mark(I, ((ObjNative *)o)->data);
         break;
     default: break;
+    }
+}
+
+static void drain_gray(Interp *I)
+{
+    while (I->ngray)
+        scan_obj(I, I->gray[--I->ngray]);
+}
+
+/* Mark everything reachable from the roots already marked. */
+static void propagate_marks(Interp *I)
+{
+    drain_gray(I);
+    while (I->gray_overflow) {
+        I->gray_overflow = false;
+        for (Obj *o = I->objects; o; o = o->next)
+            if (o->marked && has_children(o)) {
+                scan_obj(I, o);
+                drain_gray(I);
+            }
     }
 }
 
@@ -141,6 +194,7 @@ void interp_gc(Interp *I)
         mark_value(I, I->globals[i].value);
     mark_value(I, I->ret);
     bi_domains_mark(I);
+    propagate_marks(I);
     size_t live = 0;
     Obj **link = &I->objects;
     while (*link) {
@@ -197,6 +251,7 @@ int interp_pcall(Interp *I, void (*fn)(Interp *, void *), void *ud)
         return 0;
     }
     I->jmp = j.prev;
+    val_walk_abort(I);
     if (I->held) {
         I->held_free(I, I->held);
         I->held = NULL;
@@ -314,6 +369,8 @@ double interp_limit_value(const Interp *I, RsLimit which)
     case RS_LIMIT_STDOUT: return (double)l->max_stdout;
     case RS_LIMIT_FILES: return (double)l->max_files;
     case RS_LIMIT_BYTES: return (double)l->max_file_bytes;
+    case RS_LIMIT_STRING: return (double)l->max_string;
+    case RS_LIMIT_LIST: return l->max_list;
     case RS_LIMIT_LAYERS: return GFX_MAX_LAYERS;
     case RS_LIMIT_FRAMES: return GFX_MAX_FRAMES;
     default: return 0;
@@ -389,6 +446,10 @@ void interp_limits_in_force(const Limits *given, Limits *out)
         l.max_side = RS_MAX_SIDE;
     if (!l.max_pixel_bytes || l.max_pixel_bytes > RS_MAX_BYTES)
         l.max_pixel_bytes = RS_MAX_BYTES;
+    if (!l.max_string || l.max_string > GFX_MAX_STRING)
+        l.max_string = GFX_MAX_STRING;
+    if (l.max_list <= 0 || l.max_list > GFX_MAX_LIST)
+        l.max_list = GFX_MAX_LIST;
     *out = l;
 }
 
@@ -478,20 +539,41 @@ void interp_free(Interp *I)
         ast_arena_free(s->arena);
         free(s->name);
         free(s->text);
+        free(s->line_start);
         free(s);
         s = next;
     }
     gfx_free(I, I->stack, sizeof(Value) * I->cap);
     gfx_free(I, I->globals, sizeof(Global) * (size_t)I->cap_globals);
+    gfx_free(I, I->global_index, sizeof(int) * (size_t)I->global_index_cap);
     gfx_free(I, I->frames, sizeof(TraceFrame) * (size_t)I->cap_frames);
     gfx_free(I, I->gstack, sizeof(GState) * (size_t)I->cap_gstack);
     sb_free(&I->scratch);
     rs_files_free(&I->rs, I->files);
     gfx_free(I, I->scratch_d, sizeof(double) * I->cap_scratch_d);
     gfx_free(I, I->scratch_i, sizeof(int) * I->cap_scratch_i);
+    gfx_free(I, I->gray, sizeof(Obj *) * I->cap_gray);
+    val_walk_free(I);
     free(I->out_dir);
     free(I->script_dir);
     free(I);
+}
+
+void interp_new_budget(Interp *I)
+{
+    RsCtx *c = &I->rs;
+    I->steps = 0;
+    I->next_check = 65536 < I->lim.max_steps ? 65536 : I->lim.max_steps;
+    c->wall_start = rs_clock_wall();
+    if (I->lim.max_cpu > 0) /* the CPU limit counts the process's time: move it on */
+        c->max_cpu = rs_clock_cpu() + I->lim.max_cpu;
+    c->pending = 0;
+    c->step_rem = 0;
+    c->stopped = 0;
+    c->limit = RS_LIMIT_NONE;
+    c->next_poll = 0;
+    I->mem_refused = false;
+    interp_gc(I);
 }
 
 /* From an installed gfxlab's folder to the sample images, and where the
@@ -570,6 +652,24 @@ void interp_canvas(Interp *I, RsCanvas *c)
 
 /* {====== Running code ======} */
 
+/* Where each line of s starts, so that every diagnostic and warning finds
+ * its line at once (scanning from the top for each of many warnings made
+ * the lint quadratic). Without memory for it, lines are found by scanning. */
+static void index_lines(Source *s)
+{
+    size_t n = 1;
+    for (size_t i = 0; i < s->len; i++)
+        n += s->text[i] == '\n';
+    s->line_start = n <= INT_MAX ? malloc(sizeof(size_t) * n) : NULL;
+    if (!s->line_start)
+        return;
+    s->nlines = 0;
+    s->line_start[s->nlines++] = 0;
+    for (size_t i = 0; i < s->len; i++)
+        if (s->text[i] == '\n')
+            s->line_start[s->nlines++] = i + 1;
+}
+
 static Source *add_source(Interp *I, const char *name, const char *src, size_t len)
 {
     Source *s = calloc(1, sizeof *s);
@@ -588,6 +688,7 @@ static Source *add_source(Interp *I, const char *name, const char *src, size_t l
     memcpy(s->text, src, len);
     s->text[len] = 0;
     s->len = len;
+    index_lines(s);
     s->next = I->sources;
     I->sources = s;
     return s;
@@ -665,7 +766,7 @@ void interp_define(Interp *I, const char *name, Value v)
     /* the name must outlive the interpreter's globals: keep it in a source */
     Source *s = add_source(I, "<-D>", name, strlen(name));
     if (!s)
-        return;
+        interp_raise(I, 70, NULL, "out of memory");
     int g = rv_global(I, s->text);
     I->globals[g].value = v;
     I->globals[g].from_cli = true;

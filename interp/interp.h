@@ -41,6 +41,8 @@ typedef struct Limits {
     uint64_t max_stdout;   /* bytes of printed output kept (more is dropped), 0 = all */
     long max_files;        /* files a run may write, 0 = no limit */
     uint64_t max_file_bytes; /* their total size in bytes, 0 = no limit */
+    size_t max_string;     /* bytes in one string (hard cap GFX_MAX_STRING) */
+    int max_list;          /* items in one list (hard cap GFX_MAX_LIST) */
 } Limits;
 
 #define GFX_DEFAULT_STEPS 100000000ull
@@ -49,6 +51,8 @@ typedef struct Limits {
 #define GFX_DEFAULT_MEMORY ((size_t)2048 << 20)
 #define GFX_MAX_LAYERS 1000      /* layers of the document (a fixed limit) */
 #define GFX_MAX_FRAMES 10000     /* frames of one animation (a fixed limit) */
+#define GFX_MAX_STRING ((size_t)1 << 30) /* bytes in one string (the hard cap) */
+#define GFX_MAX_LIST (1 << 28)           /* items in one list (the hard cap) */
 
 /* A source text that was parsed (a script file, -e code, a REPL line). */
 typedef struct Source {
@@ -57,6 +61,9 @@ typedef struct Source {
     char *text;            /* NUL-terminated copy */
     size_t len;
     AstArena *arena;       /* its AST */
+    size_t *line_start;    /* where each line starts (line k + 1 at line_start[k]); NULL if
+                              it could not be allocated: then lines are found by scanning */
+    int nlines;
 } Source;
 
 /* One frame of the call trace (for "in 'f' called at ..."). */
@@ -122,18 +129,27 @@ struct Interp {
     Obj *objects;          /* every live object */
     size_t gc_bytes;       /* object bytes allocated since the last collection */
     size_t gc_threshold;
+    Obj **gray;            /* GC: marked objects whose children are still to mark */
+    size_t ngray, cap_gray;
+    bool gray_overflow;    /* GC: an object could not be queued (rescan the heap) */
+    struct ValWalk *walk;  /* containers on the path of a value walk (value.c) */
+    size_t nwalk, cap_walk;
     /* value stack: frames and temporaries, all GC roots */
     Value *stack;
     size_t sp, cap, fp;
     /* globals */
     Global *globals;
     int nglobals, cap_globals;
+    int *global_index;     /* hash of globals by name (resolve.c) */
+    int global_index_cap;
     /* limits and counters */
     Limits lim;
     uint64_t steps;
     uint64_t next_check;   /* steps value at which limits are checked next */
     int depth;
     bool mem_refused;      /* the allocator refused a block for the memory limit */
+    uintptr_t stack_base;  /* address near the base of the C stack the script runs on */
+    size_t stack_room;     /* bytes of it calls may use (0: unknown, not checked) */
     /* errors */
     ErrJmp *jmp;
     ErrorInfo err;
@@ -205,7 +221,8 @@ int interp_check(Interp *I, const char *name, const char *src, size_t len);
 /* Parse only: 0, 65 (error in I->err), or -1 if the input is incomplete. */
 int interp_check_complete(Interp *I, const char *src, size_t len);
 
-/* Define a global from -D name=value (value text parsed as a literal). */
+/* Define a global from -D name=value (value text parsed as a literal).
+ * Call inside interp_pcall: it raises "out of memory". */
 void interp_define(Interp *I, const char *name, Value v);
 
 /* {====== Errors ======} */
@@ -287,6 +304,28 @@ void interp_steps(Interp *I, uint64_t n);
 /* Check the time limits if a few milliseconds have passed since the last
  * check (after each builtin call); raise when one is reached. */
 void interp_poll(Interp *I);
+
+/* Where the C stack is now (the frame of the caller): comparing it with
+ * I->stack_base tells how much stack the calls above use. The frame address,
+ * not a local's, since AddressSanitizer may move locals off the stack. */
+#if defined(__GNUC__)
+#define interp_stack_here() ((uintptr_t)__builtin_frame_address(0))
+#else
+#define interp_stack_here() ((uintptr_t)&(char){0})
+#endif
+
+/* Count n steps, checking the limits only every so often (cheap). */
+static inline void interp_tick(Interp *I, uint64_t n)
+{
+    I->steps += n;
+    if (I->steps >= I->next_check)
+        interp_steps(I, 0);
+}
+
+/* A fresh budget for the next REPL line: steps and time count from now,
+ * and the garbage an earlier line left (say, at a memory limit) is freed.
+ * Call only between statements, outside interp_pcall. */
+void interp_new_budget(Interp *I);
 
 /* Seconds on a monotonic clock. */
 double interp_now(void);

@@ -77,6 +77,7 @@ static int interrupt_tick(void *ud, uint64_t work)
 /* Every run of code goes through here: typed, loaded or replayed. */
 static int repl_exec(Interp *I, const char *name, const char *text, size_t len)
 {
+    interp_new_budget(I); /* a limit reached by one statement does not end the next */
     struct sigaction sa, old;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_interrupt;
