@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-void gr_value_json(FILE *f, Value v, int depth)
+void gr_value_json(Interp *I, FILE *f, Value v, int depth)
 {
     if (depth > 32) {
         fputs("null", f);
@@ -44,7 +44,7 @@ void gr_value_json(FILE *f, Value v, int depth)
         fputc('[', f);
         for (int i = 0; i < n; i++) {
             fputs(i ? ", " : "", f);
-            gr_value_json(f, items[i], depth + 1);
+            gr_value_json(I, f, items[i], depth + 1);
         }
         fputc(']', f);
     } else if (o->type == OBJ_XFORM) {
@@ -63,7 +63,7 @@ void gr_value_json(FILE *f, Value v, int depth)
     } else {
         StrBuf b;
         sb_init(&b);
-        val_format(&b, v, false);
+        val_format_brief(I, &b, v, 200); /* a function, an image, ...: short */
         json_write_strn(f, b.s ? b.s : "", b.len);
         sb_free(&b);
     }
@@ -103,7 +103,7 @@ int gr_probe_write(Interp *I, const char *const *exprs, int n, const char *path)
         json_write_str(f, exprs[i]);
         if (rc == 0) {
             fputs(", \"value\": ", f);
-            gr_value_json(f, v, 0);
+            gr_value_json(I, f, v, 0);
         } else {
             fputs(", \"error\": ", f);
             json_write_str(f, I->err.msg);

@@ -175,7 +175,7 @@ static void parts_color(Interp *I, BiArgs *a, int i, GrCheck *c)
         p->color[0] = col.r, p->color[1] = col.g, p->color[2] = col.b, p->color[3] = col.a;
         StrBuf b;
         sb_init(&b);
-        val_format(&b, l->items[k], false);
+        val_format_brief(I, &b, l->items[k], 200);
         snprintf(p->label, sizeof p->label, "colour %s", b.s ? b.s : "?");
         sb_free(&b);
     }
@@ -275,7 +275,7 @@ static Value bi_computes(Interp *I, BiArgs *a)
         char *buf = NULL;
         size_t n = 0;
         FILE *m = gr_memstream(sp->G, &buf, &n);
-        gr_value_json(m, a->v[1], 0);
+        gr_value_json(I, m, a->v[1], 0);
         fclose(m);
         c->expect = buf;
     }

@@ -38,6 +38,6 @@ int gr_probe_write(Interp *I, const char *const *exprs, int n, const char *path)
 
 /* The JSON form of a value (numbers exact; lists, points and transforms as
  * arrays; colours as "#rrggbb"; anything else as its printed form). */
-void gr_value_json(FILE *f, Value v, int depth);
+void gr_value_json(Interp *I, FILE *f, Value v, int depth);
 
 #endif
