@@ -28,7 +28,7 @@ for p in $hogs; do kill "$p"; done
 expect_file j1/summary.csv "submission,score,max_score,run,runs,the picture,the matrix
 correct,14,14,ok,2,10,2
 endless_loop,0,14,limit,0,0,0
-endless_recursion,0,14,runtime_error,0,0,0
+endless_recursion,0,14,limit,0,0,0
 slow_but_right,14,14,ok,2,10,2
 truncated,14,14,ok,2,10,2
 wrong_angle,2,14,ok,2,0,0"

@@ -15,7 +15,7 @@ expect_rc 0 "$GFX" grade "$SPEC" "$CLASS" -j 2 --out res --work "$OUT/work" -q
 expect_file res/summary.csv "submission,score,max_score,run,the script runs,it saves lab02.png itself,the four houses,nothing else is drawn,the matrix of copy 3 is printed
 correct,20,20,ok,2,2,12,2,2
 endless_loop,0,20,limit,0,0,0,0,0
-endless_recursion,0,20,runtime_error,0,0,0,0,0
+endless_recursion,0,20,limit,0,0,0,0,0
 fake_report,2,20,ok,2,0,0,0,0
 font_outside,0,20,io_error,0,0,0,0,0
 gigabytes,0,20,limit,0,0,0,0,0
@@ -31,7 +31,7 @@ wrong_translation,15,20,ok,2,2,9,0,2"
 
 # the reasons people read
 out() { grep -o "\"output\": \"[^\"]*\"" "res/$1/results.json" | sed -n "$(($2 + 1))p"; }
-check 'out endless_loop 1 | grep -q "limit: step limit of 10000000 reached"' "the endless loop stops at the spec's step limit"
+check 'out endless_loop 1 | grep -q "limit: lab02.gfx:8:1: step limit of 10000000 reached"' "the endless loop stops at the spec's step limit"
 check 'out endless_recursion 1 | grep -q "lab02.gfx:6:3: stack overflow: more than 1000 nested calls"' "the endless recursion stops at the depth limit, located"
 check 'out gigabytes 1 | grep -q "limit: .*CPU time limit of 5 seconds reached"' "printing without end is stopped by the CPU limit (what it prints past 1 MiB is dropped)"
 check 'out thousands_of_files 1 | grep -q "lab02.gfx:6:3: save: output file limit of 100 files reached"' "thousands of files stop at the file limit, located"
