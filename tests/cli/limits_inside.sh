@@ -7,7 +7,7 @@ rm -rf o
 expect_rc 70 "$GFX" -q --max-cpu 1 --report save.json -o o -e 'canvas(1500, 1000)
 add_noise(40)
 save("big.png")'
-check 'grep -q "^<-e>:3:1: error: CPU time limit of 1 seconds reached (raise it with --max-cpu)$" stderr.txt' \
+check 'grep -q "^<-e>:3:1: error: CPU time limit of 1 second reached (raise it with --max-cpu)$" stderr.txt' \
       "the save stops at the CPU limit: $(head -1 stderr.txt)"
 check '[ "$(jq -c "[.status, .limit, .outputs]" save.json)" = "[\"limit\",{\"name\":\"cpu_time\",\"value\":1},[]]" ]' \
       "the report names the limit and lists no output"
