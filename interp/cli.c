@@ -6,6 +6,7 @@
 #include "builtins/anim/bi_anim.h"
 #include "builtins.h"
 #include "diag.h"
+#include "grade/grade.h"
 #include "interp.h"
 #include "version.h"
 #include "codec/png_io.h"
@@ -30,6 +31,8 @@ static const char usage_text[] =
     "usage: gfxlab [options] FILE      run a script (FILE - reads standard input)\n"
     "       gfxlab [options] -e CODE   run CODE\n"
     "       gfxlab                     interactive prompt (REPL)\n"
+    "       gfxlab compare A B [...]   how alike two images are (gfxlab compare --help)\n"
+    "       gfxlab grade SPEC SUB...   grade submissions (gfxlab grade --help)\n"
     "\n"
     "options:\n"
     "  -e CODE             run CODE instead of a script file\n"
@@ -46,6 +49,8 @@ static const char usage_text[] =
     "                      error, limits, every file written, stdout), whatever happens\n"
     "  --frame N           render only frame N of a timeline, as a PNG (the script's own\n"
     "                      saves write nothing)\n"
+    "  --probe EXPR        after the run, evaluate EXPR (repeatable; for graders)\n"
+    "  --probe-out FILE    write the probes' values there as JSON\n"
     "  --watch             run FILE again whenever it is saved; show each picture or error\n"
     "  --window            show the picture in a window (with a script, the REPL or --watch)\n"
     "  --preview FILE      REPL and --watch: rewrite the PNG FILE after each change\n"
@@ -168,6 +173,13 @@ static int parse_option(Options *o, int argc, char **argv, int *i)
         if (!next)
             return bad_usage(o, "option %s needs a file name", a);
         o->report = next;
+    } else if (strcmp(a, "--probe") == 0 || strcmp(a, "--probe-out") == 0) {
+        if (!next || (a[7] == 0 && o->nprobes == 16))
+            return bad_usage(o, "option %s needs a value (at most 16 probes)", a);
+        if (a[7] == 0)
+            o->probes[o->nprobes++] = next;
+        else
+            o->probe_out = next;
     } else if (strcmp(a, "--preview") == 0) {
         if (!next)
             return bad_usage(o, "option %s needs a file name", a);
@@ -742,6 +754,9 @@ static int run_job(Options *o, size_t stack)
     int rc = cli_setup(I, o);
     if (!rc)
         rc = run_what(&I, o);
+    if (o->probe_out && rc == EXIT_OK && o->script && gr_probe_write(I, o->probes, o->nprobes,
+                                                                      o->probe_out) != 0)
+        diag_plain(stderr, "cannot write '%s'", o->probe_out);
     fflush(I->out);
     if (oc.limit && oc.total > oc.limit && !o->quiet && o->result_fd < 0)
         fprintf(stderr, "gfxlab: printed output past %llu bytes was dropped (%llu bytes in all)\n",
@@ -787,6 +802,10 @@ int cli_run(Options *o)
 int gfx_main(int argc, char **argv)
 {
     Options o;
+    if (argc > 1 && strcmp(argv[1], "compare") == 0)
+        return gr_compare_main(argc - 1, argv + 1);
+    if (argc > 1 && strcmp(argv[1], "grade") == 0)
+        return gr_grade_main(argc - 1, argv + 1);
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
             fputs(usage_text, stdout);

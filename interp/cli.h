@@ -33,6 +33,9 @@ typedef struct Options {
     bool list_builtins, markdown, repl, quiet, check_only, sandbox;
     const char *report;     /* --report FILE: a JSON summary of the run */
     long frame;             /* --frame N, -1 = all */
+    const char *probes[16]; /* --probe EXPR: evaluated after the run (for graders) */
+    int nprobes;
+    const char *probe_out;  /* --probe-out FILE: where their values go */
     bool watch;             /* --watch: run the script again whenever it is saved */
     bool window;            /* --window: the picture in a window (SDL2) */
     bool no_preview;        /* --no-preview: no pictures in the terminal */

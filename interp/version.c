@@ -7,7 +7,11 @@
 #ifdef GFX_HAVE_EDITLINE
 #include <histedit.h>
 #endif
+#ifdef GFX_HAVE_SDL2
 #include "window.h"
+
+#include <SDL.h>
+#endif
 
 #ifndef GFX_VERSION
 #error "GFX_VERSION is set by CMakeLists.txt from the project version"
@@ -37,16 +41,16 @@ static int interp_libs(RsLibVersion *out)
     n++;
 #endif
 #ifdef GFX_HAVE_SDL2
-    /* SDL2 is loaded when a window opens (window.c); --version loads it to
-     * ask */
-    int b[3], r[3];
-    bool loaded = win_sdl_version(&b[0], &b[1], &b[2], &r[0], &r[1], &r[2]);
+    SDL_version built;
+    SDL_VERSION(&built);
+    int running[3];
     out[n].name = "SDL2";
-    snprintf(out[n].built, sizeof out[n].built, "%d.%d.%d", b[0], b[1], b[2]);
-    if (loaded)
-        snprintf(out[n].running, sizeof out[n].running, "%d.%d.%d", r[0], r[1], r[2]);
-    else
-        snprintf(out[n].running, sizeof out[n].running, "none (the library cannot be loaded)");
+    snprintf(out[n].built, sizeof out[n].built, "%d.%d.%d", built.major, built.minor,
+             built.patch);
+    out[n].running[0] = 0;
+    if (win_sdl_version(running)) /* opened only when asked for (window.c) */
+        snprintf(out[n].running, sizeof out[n].running, "%d.%d.%d", running[0], running[1],
+                 running[2]);
     n++;
 #endif
     return n;

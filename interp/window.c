@@ -1,8 +1,5 @@
 /* window: the picture in an SDL2 window, run by a thread of its own (see
- * window.h). Without SDL2 in the build, win_open says so. SDL2 is loaded
- * with dlopen when a window is first opened, not linked: its shared library
- * and the fifty it needs (X11, Wayland, audio) would be mapped by the
- * dynamic loader at every start-up. */
+ * window.h). Without SDL2 in the build, win_open says so. */
 #include "window.h"
 
 #include <stdio.h>
@@ -11,12 +8,6 @@
 
 bool win_supported(void)
 {
-    return false;
-}
-
-bool win_sdl_version(int *major, int *minor, int *patch, int *rmajor, int *rminor, int *rpatch)
-{
-    *major = *minor = *patch = *rmajor = *rminor = *rpatch = 0;
     return false;
 }
 
@@ -45,6 +36,12 @@ bool win_is_open(GfxWindow *w)
     return false;
 }
 
+bool win_sdl_version(int version[3])
+{
+    (void)version;
+    return false;
+}
+
 void win_wait(GfxWindow *w)
 {
     (void)w;
@@ -67,78 +64,82 @@ void win_free(GfxWindow *w)
 #include <string.h>
 #include <unistd.h>
 
-/* {====== SDL2, loaded on first use ======} */
-
-#define SDL_FUNCTIONS(X)                                                                        \
-    X(SDL_CreateRenderer) X(SDL_CreateTexture) X(SDL_CreateWindow) X(SDL_DestroyRenderer)     \
-    X(SDL_DestroyTexture) X(SDL_DestroyWindow) X(SDL_GetCurrentVideoDriver)                   \
-    X(SDL_GetDisplayUsableBounds) X(SDL_GetError) X(SDL_GetTicks64) X(SDL_GetVersion)         \
-    X(SDL_GetWindowDisplayIndex) X(SDL_Init) X(SDL_PollEvent) X(SDL_PushEvent) X(SDL_Quit)    \
-    X(SDL_RegisterEvents) X(SDL_RenderClear) X(SDL_RenderCopy) X(SDL_RenderPresent)           \
-    X(SDL_RenderSetIntegerScale) X(SDL_RenderSetLogicalSize) X(SDL_SetHint)                   \
-    X(SDL_SetRenderDrawColor) X(SDL_SetTextureBlendMode) X(SDL_SetWindowPosition)             \
-    X(SDL_SetWindowSize) X(SDL_SetWindowTitle) X(SDL_ShowWindow) X(SDL_UpdateTexture)         \
-    X(SDL_WaitEventTimeout)
+/* {====== SDL2, loaded when a window is first asked for ======}
+ * Linked in, SDL2 and the 40-odd libraries it needs (X11, Wayland, sound)
+ * were loaded by every run of gfxlab, also the many short sandboxed runs of
+ * a grading, which then spent about 8 ms of CPU each on them. So it is
+ * opened with dlopen by win_open (and by --version, which names the loaded
+ * SDL2's version), and each function used here is called through this
+ * table (the macros below keep the SDL names at the calls). */
+#define SDL_FUNCS(X)                                                                         \
+    X(CreateRenderer) X(CreateTexture) X(CreateWindow) X(DestroyRenderer) X(DestroyTexture)  \
+    X(DestroyWindow) X(GetCurrentVideoDriver) X(GetDisplayUsableBounds) X(GetError)          \
+    X(GetTicks64) X(GetWindowDisplayIndex) X(Init) X(PollEvent) X(PushEvent) X(Quit)         \
+    X(RegisterEvents) X(RenderClear) X(RenderCopy) X(RenderPresent) X(RenderSetIntegerScale) \
+    X(RenderSetLogicalSize) X(SetHint) X(SetRenderDrawColor) X(SetTextureBlendMode)          \
+    X(SetWindowPosition) X(SetWindowSize) X(SetWindowTitle) X(ShowWindow) X(UpdateTexture)   \
+    X(WaitEventTimeout) X(GetVersion)
 
 static struct {
-#define SDL_FIELD(f) __typeof__(f) *f;
-    SDL_FUNCTIONS(SDL_FIELD)
+#define SDL_FIELD(f) __typeof__(&SDL_##f) f;
+    SDL_FUNCS(SDL_FIELD)
 #undef SDL_FIELD
 } sdl;
 
-static pthread_once_t sdl_once = PTHREAD_ONCE_INIT;
-static char sdl_err[300]; /* why SDL2 could not be loaded ("" = loaded) */
-
-static void sdl_load(void)
+/* Open SDL2 once (win_open is called by the main thread only). */
+static bool sdl_load(char *err, size_t cap)
 {
-    static const char lib[] = "libSDL2-2.0.so.0";
-    void *h = dlopen(lib, RTLD_NOW | RTLD_LOCAL);
+    static bool loaded;
+    if (loaded)
+        return true;
+    void *h = dlopen(GFX_SDL2_SONAME, RTLD_NOW | RTLD_LOCAL);
     if (!h) {
-        snprintf(sdl_err, sizeof sdl_err, "cannot open a window: SDL2 is not installed (%s)",
-                 dlerror());
-        return;
+        snprintf(err, cap, "cannot open a window: %s", dlerror());
+        return false;
     }
-    /* the library stays loaded until the process ends */
-#define SDL_LOAD(f)                                                                             \
-    if (!sdl_err[0] && !(*(void **)&sdl.f = dlsym(h, #f)))                                     \
-        snprintf(sdl_err, sizeof sdl_err, "cannot open a window: %s has no %s", lib, #f);
-    SDL_FUNCTIONS(SDL_LOAD)
-#undef SDL_LOAD
+#define SDL_BIND(f)                                                                        \
+    if (!(*(void **)&sdl.f = dlsym(h, "SDL_" #f))) {                                       \
+        snprintf(err, cap, "cannot open a window: %s has no SDL_%s", GFX_SDL2_SONAME, #f); \
+        dlclose(h);                                                                        \
+        return false;                                                                      \
+    }
+    SDL_FUNCS(SDL_BIND)
+#undef SDL_BIND
+    loaded = true;
+    return true;
 }
 
-/* From here on every SDL_ call goes through the table. */
-#define SDL_REDIRECT(f) sdl.f
-#define SDL_CreateRenderer SDL_REDIRECT(SDL_CreateRenderer)
-#define SDL_CreateTexture SDL_REDIRECT(SDL_CreateTexture)
-#define SDL_CreateWindow SDL_REDIRECT(SDL_CreateWindow)
-#define SDL_DestroyRenderer SDL_REDIRECT(SDL_DestroyRenderer)
-#define SDL_DestroyTexture SDL_REDIRECT(SDL_DestroyTexture)
-#define SDL_DestroyWindow SDL_REDIRECT(SDL_DestroyWindow)
-#define SDL_GetCurrentVideoDriver SDL_REDIRECT(SDL_GetCurrentVideoDriver)
-#define SDL_GetDisplayUsableBounds SDL_REDIRECT(SDL_GetDisplayUsableBounds)
-#define SDL_GetError SDL_REDIRECT(SDL_GetError)
-#define SDL_GetTicks64 SDL_REDIRECT(SDL_GetTicks64)
-#define SDL_GetVersion SDL_REDIRECT(SDL_GetVersion)
-#define SDL_GetWindowDisplayIndex SDL_REDIRECT(SDL_GetWindowDisplayIndex)
-#define SDL_Init SDL_REDIRECT(SDL_Init)
-#define SDL_PollEvent SDL_REDIRECT(SDL_PollEvent)
-#define SDL_PushEvent SDL_REDIRECT(SDL_PushEvent)
-#define SDL_Quit SDL_REDIRECT(SDL_Quit)
-#define SDL_RegisterEvents SDL_REDIRECT(SDL_RegisterEvents)
-#define SDL_RenderClear SDL_REDIRECT(SDL_RenderClear)
-#define SDL_RenderCopy SDL_REDIRECT(SDL_RenderCopy)
-#define SDL_RenderPresent SDL_REDIRECT(SDL_RenderPresent)
-#define SDL_RenderSetIntegerScale SDL_REDIRECT(SDL_RenderSetIntegerScale)
-#define SDL_RenderSetLogicalSize SDL_REDIRECT(SDL_RenderSetLogicalSize)
-#define SDL_SetHint SDL_REDIRECT(SDL_SetHint)
-#define SDL_SetRenderDrawColor SDL_REDIRECT(SDL_SetRenderDrawColor)
-#define SDL_SetTextureBlendMode SDL_REDIRECT(SDL_SetTextureBlendMode)
-#define SDL_SetWindowPosition SDL_REDIRECT(SDL_SetWindowPosition)
-#define SDL_SetWindowSize SDL_REDIRECT(SDL_SetWindowSize)
-#define SDL_SetWindowTitle SDL_REDIRECT(SDL_SetWindowTitle)
-#define SDL_ShowWindow SDL_REDIRECT(SDL_ShowWindow)
-#define SDL_UpdateTexture SDL_REDIRECT(SDL_UpdateTexture)
-#define SDL_WaitEventTimeout SDL_REDIRECT(SDL_WaitEventTimeout)
+#define SDL_CreateRenderer sdl.CreateRenderer
+#define SDL_CreateTexture sdl.CreateTexture
+#define SDL_CreateWindow sdl.CreateWindow
+#define SDL_DestroyRenderer sdl.DestroyRenderer
+#define SDL_DestroyTexture sdl.DestroyTexture
+#define SDL_DestroyWindow sdl.DestroyWindow
+#define SDL_GetCurrentVideoDriver sdl.GetCurrentVideoDriver
+#define SDL_GetDisplayUsableBounds sdl.GetDisplayUsableBounds
+#define SDL_GetError sdl.GetError
+#define SDL_GetTicks64 sdl.GetTicks64
+#define SDL_GetWindowDisplayIndex sdl.GetWindowDisplayIndex
+#define SDL_Init sdl.Init
+#define SDL_PollEvent sdl.PollEvent
+#define SDL_PushEvent sdl.PushEvent
+#define SDL_Quit sdl.Quit
+#define SDL_RegisterEvents sdl.RegisterEvents
+#define SDL_RenderClear sdl.RenderClear
+#define SDL_RenderCopy sdl.RenderCopy
+#define SDL_RenderPresent sdl.RenderPresent
+#define SDL_RenderSetIntegerScale sdl.RenderSetIntegerScale
+#define SDL_RenderSetLogicalSize sdl.RenderSetLogicalSize
+#define SDL_SetHint sdl.SetHint
+#define SDL_SetRenderDrawColor sdl.SetRenderDrawColor
+#define SDL_SetTextureBlendMode sdl.SetTextureBlendMode
+#define SDL_SetWindowPosition sdl.SetWindowPosition
+#define SDL_SetWindowSize sdl.SetWindowSize
+#define SDL_SetWindowTitle sdl.SetWindowTitle
+#define SDL_ShowWindow sdl.ShowWindow
+#define SDL_UpdateTexture sdl.UpdateTexture
+#define SDL_WaitEventTimeout sdl.WaitEventTimeout
+#define SDL_GetVersion sdl.GetVersion
 
 /* Frames handed over by win_show, waiting for the window's thread. */
 typedef struct Mailbox {
@@ -177,24 +178,6 @@ struct GfxWindow {
 
 bool win_supported(void)
 {
-    return true;
-}
-
-bool win_sdl_version(int *major, int *minor, int *patch, int *rmajor, int *rminor, int *rpatch)
-{
-    SDL_version built;
-    SDL_VERSION(&built);
-    *major = built.major;
-    *minor = built.minor;
-    *patch = built.patch;
-    pthread_once(&sdl_once, sdl_load);
-    if (sdl_err[0])
-        return false;
-    SDL_version running;
-    SDL_GetVersion(&running);
-    *rmajor = running.major;
-    *rminor = running.minor;
-    *rpatch = running.patch;
     return true;
 }
 
@@ -470,13 +453,21 @@ static void *window_main(void *ud)
 
 /* {====== The caller's side ======} */
 
+bool win_sdl_version(int version[3])
+{
+    char err[300];
+    if (!sdl_load(err, sizeof err))
+        return false;
+    SDL_version v;
+    SDL_GetVersion(&v);
+    version[0] = v.major, version[1] = v.minor, version[2] = v.patch;
+    return true;
+}
+
 GfxWindow *win_open(const char *name, const char *save_dir, char *err, size_t cap)
 {
-    pthread_once(&sdl_once, sdl_load);
-    if (sdl_err[0]) {
-        snprintf(err, cap, "%s", sdl_err);
+    if (!sdl_load(err, cap))
         return NULL;
-    }
     GfxWindow *w = calloc(1, sizeof *w);
     if (!w) {
         snprintf(err, cap, "out of memory");

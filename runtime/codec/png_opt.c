@@ -682,6 +682,8 @@ static int trial(Search *s, int ri, int filter, Zcfg cfg, bool ranking)
 {
     const Raw *r = &s->raws[ri];
     size_t len = (size_t)r->h * (r->rowbytes + 1);
+    if (s->ctx->stopped)
+        return RS_STOP;   /* the stream may be half filtered */
     size_t cap = trial_cap(s, r, ranking);
     if (cap == 0)
         return RS_OK;
@@ -932,6 +934,8 @@ static int search_run(Search *s, int effort, uint8_t **out, size_t *n, PngOptInf
         rc = stage1(s, effort);
     if (rc == RS_OK)
         rc = stage2(s, effort);
+    if (rc == RS_OK && s->ctx->stopped)
+        rc = RS_STOP;   /* stopped in a step that does not say so (filter_image) */
     if (rc == RS_OK && s->best == SIZE_MAX)
         rc = rs_fail(s->ctx, "PNG encoding failed");
     if (rc == RS_OK)
