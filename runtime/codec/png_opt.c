@@ -513,7 +513,7 @@ typedef struct Zcfg {
 } Zcfg;
 
 /* Bytes of input per deflate() call: a limit stops a trial between calls. */
-#define Z_PIECE ((size_t)1 << 18)
+#define Z_PIECE ((size_t)1 << 14)
 
 static voidpf z_alloc(voidpf op, uInt items, uInt size)
 {

@@ -213,6 +213,21 @@ int rs_check(RsCtx *ctx)
     return RS_OK;
 }
 
+int rs_check_ahead(RsCtx *ctx, double seconds)
+{
+    if (rs_check(ctx) != RS_OK)
+        return RS_STOP;
+    if (seconds <= 0)
+        return RS_OK;
+    if (ctx->max_wall > 0 && rs_clock_wall() - ctx->wall_start + seconds >= ctx->max_wall)
+        return rs_stop(ctx, RS_LIMIT_WALL, "wall time limit of %g second%s reached",
+                       ctx->max_wall, ctx->max_wall == 1 ? "" : "s");
+    if (ctx->max_cpu > 0 && rs_clock_cpu() + seconds >= ctx->max_cpu)
+        return rs_stop(ctx, RS_LIMIT_CPU, "CPU time limit of %g second%s reached", ctx->max_cpu,
+                       ctx->max_cpu == 1 ? "" : "s");
+    return RS_OK;
+}
+
 int rs_poll(RsCtx *ctx)
 {
     if (ctx->stopped)

@@ -149,6 +149,13 @@ static inline void rs_count(RsCtx *ctx, uint64_t work)
 /* Charge the pending work and check every limit now. RS_OK or RS_STOP. */
 int rs_check(RsCtx *ctx);
 
+/* Before a step that cannot stop part way and is expected to take about
+ * `seconds` of CPU (a piece handed to a compressor): check every limit now,
+ * and stop already if the step would carry the run past its CPU or wall
+ * time limit, so a run ends within a step's length before the limit rather
+ * than a step's length after it. RS_OK or RS_STOP (reason as rs_tick's). */
+int rs_check_ahead(RsCtx *ctx, double seconds);
+
 /* Check the limits if a few milliseconds have passed since the last
  * check (one coarse clock reading otherwise): for callers that cannot
  * count their work, such as the dispatcher of the language's builtins.

@@ -15,4 +15,17 @@ check '[ "$(jq -c "[.status, .limit, .outputs]" save.json)" = "[\"limit\",{\"nam
 check '[ "$(jq ".cpu_seconds <= 1.1" save.json)" = true ]' \
       "stopped within 10% of the limit ($(jq .cpu_seconds save.json) s)"
 check '[ -z "$(ls -A o)" ]' "nothing is left in the output folder"
+# the quick save of a 4000x3000 noisy picture (seconds of deflate in
+# pieces that cannot stop part way; the noise itself takes about a second)
+# stops before the piece that would pass the limit: never more than 10%
+# after it
+rm -rf o
+expect_rc 70 "$GFX" -q --max-cpu 2 --report quick.json -o o -e 'canvas(4000, 3000)
+add_noise(40)
+save("big.png")'
+check '[ "$(jq -c "[.status, .limit.name, .outputs]" quick.json)" = "[\"limit\",\"cpu_time\",[]]" ]' \
+      "the quick save stops at the CPU limit ($(jq -c .error.message quick.json))"
+check '[ "$(jq ".cpu_seconds <= 2.2" quick.json)" = true ]' \
+      "the quick save stopped within 10% of the limit ($(jq .cpu_seconds quick.json) s)"
+check '[ -z "$(ls -A o)" ]' "nothing is left after the quick save either"
 finish
