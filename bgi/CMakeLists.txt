@@ -20,7 +20,12 @@ target_compile_options(gfxbgi PRIVATE -fno-semantic-interposition)
 add_library(gfxbgi_static STATIC $<TARGET_OBJECTS:gfxbgi> $<TARGET_OBJECTS:gfx_runtime>)
 add_library(gfxbgi_shared SHARED $<TARGET_OBJECTS:gfxbgi>)
 target_link_libraries(gfxbgi_shared PRIVATE gfx_runtime)
-target_link_options(gfxbgi_shared PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+target_link_options(gfxbgi_shared PRIVATE -Wl,--exclude-libs,ALL)
+# every symbol resolved at link time, except in sanitized builds: clang
+# leaves the sanitizer runtime to the program that loads the library
+if(NOT GFX_SANITIZE)
+  target_link_options(gfxbgi_shared PRIVATE -Wl,--no-undefined)
+endif()
 foreach(lib gfxbgi_static gfxbgi_shared)
   set_target_properties(${lib} PROPERTIES OUTPUT_NAME gfxbgi
     ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
