@@ -1095,7 +1095,7 @@ static int quick_rows(RsCtx *ctx, const RsImage *im, Stats *st, const Raw *r, in
     PngZ *z = rows && chooser_init(ctx, &ch, n, r->bpp) == RS_OK
                   ? png_z_new(ctx, level, r->ctype == 3 || r->depth < 8, idat_put, o) : NULL;
     int rc = z ? RS_OK : RS_ERR, f = level == 0 ? 0 : quick_filter(r);
-    uint8_t *prev = rows, *cur = rows + n, *filt = rows + 2 * n;
+    uint8_t *prev = rows, *cur = rows ? rows + n : NULL, *filt = rows ? rows + 2 * n : NULL;
     for (int y = 0; rc == RS_OK && y < im->h; y++) {
         if (rs_tick(ctx, (uint64_t)im->w) != RS_OK) {
             rc = RS_STOP;
