@@ -19,8 +19,10 @@ check '[ -z "$(ls -A o)" ]' "nothing is left in the output folder"
 # pieces that cannot stop part way; the noise itself takes about a second)
 # stops before the piece that would pass the limit: never more than 10%
 # after it
+# (a sanitized build's leak check at exit is not the save's time: off here)
 rm -rf o
-expect_rc 70 "$GFX" -q --max-cpu 2 --report quick.json -o o -e 'canvas(4000, 3000)
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+    expect_rc 70 "$GFX" -q --max-cpu 2 --report quick.json -o o -e 'canvas(4000, 3000)
 add_noise(40)
 save("big.png")'
 check '[ "$(jq -c "[.status, .limit.name, .outputs]" quick.json)" = "[\"limit\",\"cpu_time\",[]]" ]' \
