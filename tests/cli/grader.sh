@@ -47,9 +47,10 @@ field nodir.json '[.status, .exit_code, .error.message, .outputs]' \
 expect_rc 74 "$GFX" -q --report afile/r.json -o out in/good.gfx
 check 'grep -q "cannot write the report" stderr.txt' "an unwritable report is said"
 # a run killed by a signal (SIGKILL: a sanitizer build turns SIGSEGV into
-# SIGABRT): the report names it
+# SIGABRT): the report names it (the endless loop gets a step limit far
+# past the default, which a fast build reaches in half a second)
 printf 'while true { }\n' > in/spin.gfx
-"$GFX" -q --report sig.json in/spin.gfx > /dev/null 2>&1 &
+"$GFX" -q --max-steps 1000000000000 --report sig.json in/spin.gfx > /dev/null 2>&1 &
 parent=$!
 child=""
 for i in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20; do
@@ -64,7 +65,7 @@ check '[ $? -eq 70 ]' "a killed run exits 70"
 field sig.json '[.status, .exit_code, .signal, .error.message]' \
       '["signal",70,{"number":9,"name":"SIGKILL"},"the run was killed by signal 9 (SIGKILL)"]'
 # SIGTERM to gfxlab reaches the run, and the report is still written
-"$GFX" -q --report term.json in/spin.gfx > /dev/null 2>&1 &
+"$GFX" -q --max-steps 1000000000000 --report term.json in/spin.gfx > /dev/null 2>&1 &
 parent=$!
 sleep 0.5
 kill -TERM "$parent"
