@@ -46,10 +46,11 @@ expect_rc 70 "$GFX" --max-time 0.3 --report wall.json -e 'while true { }'
 check 'grep -q "wall time limit of 0.3 seconds reached (raise it with --max-time)" stderr.txt' "wall limit"
 expect_file wall.json.reason "$(reason wall.json > wall.json.reason; echo '["limit",70,{"name":"wall_time","value":0.3}]')"
 expect_rc 0 "$GFX" -q --max-time 30 -e 'print(1)'
-# inside one long builtin: a filter on a large canvas stops part way
-expect_rc 70 "$GFX" --max-cpu 0.5 -e 'canvas(4000, 3000)
+# inside one long builtin: a filter on a large canvas stops part way (2 s:
+# a sanitized build spends most of a second starting and making the canvas)
+expect_rc 70 "$GFX" --max-cpu 2 -e 'canvas(4000, 3000)
 while true { add_noise(30) }'
-check 'grep -q "^<-e>:2:14: error: CPU time limit of 0.5 seconds reached" stderr.txt' "CPU limit inside add_noise"
+check 'grep -q "^<-e>:2:14: error: CPU time limit of 2 seconds reached" stderr.txt' "CPU limit inside add_noise: $(head -1 stderr.txt)"
 expect_rc 70 "$GFX" --max-steps 2000 -e 'canvas(400, 300)
 fillpoly([(0, 0), (399, 0), (399, 299), (0, 299)])'
 check 'grep -q "step limit of 2000 reached" stderr.txt' "BGI pixels count as steps (1 per 64)"
