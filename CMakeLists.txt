@@ -65,7 +65,15 @@ target_compile_options(gfx_runtime PRIVATE ${GFX_WARN})
 # libgfxbgi.so, gfxcc and the installed package); for gfxlab the archives
 # come first on the link line and it links with --as-needed, so the shared
 # copies are left out.
-option(GFX_STATIC_DEPS "Link gfxlab with libpng, zlib, giflib, libjpeg, FreeType, libdeflate, libedit statically" ON)
+# A build for /usr is a distribution's package: it links the shared
+# libraries, as Debian's policy asks (lintian's embedded-library error), and
+# its package depends on them by name.
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set(GFX_STATIC_DEPS_DEFAULT OFF)
+else()
+  set(GFX_STATIC_DEPS_DEFAULT ON)
+endif()
+option(GFX_STATIC_DEPS "Link gfxlab with libpng, zlib, giflib, libjpeg, FreeType, libdeflate, libedit statically" ${GFX_STATIC_DEPS_DEFAULT})
 set(GFX_STATIC_RUNTIME_LIBS "")
 set(GFX_STATIC_EDIT_LIBS "")
 if(GFX_STATIC_DEPS)
