@@ -25,9 +25,9 @@ const char *gfx_version(void)
 static void write_lib(FILE *f, const RsLibVersion *v)
 {
     if (v->running[0])
-        fprintf(f, "  %-9s %-30s running %s\n", v->name, v->built, v->running);
+        fprintf(f, "  %-10s %-29s running %s\n", v->name, v->built, v->running);
     else
-        fprintf(f, "  %-9s %s\n", v->name, v->built);
+        fprintf(f, "  %-10s %s\n", v->name, v->built);
 }
 
 /* The libraries of the interpreter itself: libedit, SDL2. */

@@ -1,5 +1,5 @@
-/* codec_version: versions of libpng, zlib, giflib and libjpeg (see
- * codec_version.h). */
+/* codec_version: versions of libpng, zlib, libdeflate, giflib and libjpeg
+ * (see codec_version.h). */
 #include "codec/codec_version.h"
 
 #include <png.h>
@@ -9,6 +9,7 @@
 #include <gif_lib.h>
 #include <jpeglib.h>
 #include <jerror.h>
+#include <libdeflate.h>
 
 #define GFX_STR(x) #x
 #define GFX_XSTR(x) GFX_STR(x)
@@ -41,13 +42,14 @@ int codec_lib_versions(RsLibVersion *out, int cap)
     snprintf(jpeg_built, sizeof jpeg_built, "API %d", JPEG_LIB_VERSION);
 #endif
     jpeg_running(jpeg_run, sizeof jpeg_run);
-    RsLibVersion all[4];
+    RsLibVersion all[5];
     set(&all[0], "libpng", PNG_LIBPNG_VER_STRING, png_get_libpng_ver(NULL));
     set(&all[1], "zlib", ZLIB_VERSION, zlibVersion());
-    set(&all[2], "giflib",
+    set(&all[2], "libdeflate", LIBDEFLATE_VERSION_STRING, ""); /* (no run-time query) */
+    set(&all[3], "giflib",
         GFX_XSTR(GIFLIB_MAJOR) "." GFX_XSTR(GIFLIB_MINOR) "." GFX_XSTR(GIFLIB_RELEASE), "");
-    set(&all[3], "libjpeg", jpeg_built, jpeg_run);
-    int n = cap < 4 ? cap : 4;
+    set(&all[4], "libjpeg", jpeg_built, jpeg_run);
+    int n = cap < 5 ? cap : 5;
     memcpy(out, all, sizeof all[0] * (size_t)(n > 0 ? n : 0));
     return n > 0 ? n : 0;
 }

@@ -18,10 +18,11 @@ want=$(sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' "$BUILD/CMakeCache.txt")
 lib() {
     grep -Eq "^  $1 +$2( |\$)" v.txt || fail "$1 is not listed as $2: $(grep "^  $1 " v.txt)"
 }
-hdr() { sed -n "s/^#define $2 *\"*\([^\" ]*\)\"*.*/\1/p" "$1" | head -n 1; }
+hdr() { sed -n "s/^#define $2[[:space:]]*\"*\([^\"[:space:]]*\)\"*.*/\1/p" "$1" | head -n 1; }
 inc=$(echo '#include <png.h>' | cc -E -M - 2>/dev/null | tr ' ' '\n' | grep '/png.h$' | head -n 1)
 lib libpng "$(hdr "${inc:-/usr/include/png.h}" PNG_LIBPNG_VER_STRING)"
 lib zlib "$(hdr /usr/include/zlib.h ZLIB_VERSION)"
+lib libdeflate "$(hdr /usr/include/libdeflate.h LIBDEFLATE_VERSION_STRING)"
 lib giflib "$(hdr /usr/include/gif_lib.h GIFLIB_MAJOR).$(hdr /usr/include/gif_lib.h GIFLIB_MINOR).$(hdr /usr/include/gif_lib.h GIFLIB_RELEASE)"
 ft=/usr/include/freetype2/freetype/freetype.h
 lib FreeType "$(hdr $ft FREETYPE_MAJOR).$(hdr $ft FREETYPE_MINOR).$(hdr $ft FREETYPE_PATCH)"
