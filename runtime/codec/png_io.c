@@ -30,12 +30,12 @@ static const ZLevel z_levels[10] = {
     {12, 12, 12, 1u << 18},
 };
 
-/* CPU seconds per input byte that the last measured piece took at each
- * libdeflate level (until then a guess on the slow side of a 2020s core:
- * noise at level 10 runs at about 10 MB/s): the machine's speed, used only
- * to stop before a piece that would pass a time limit, never for the bytes. */
-static double z_cpu_per_byte[13] = {2e-9, 5e-9, 5e-9, 5e-9, 1e-8, 1e-8, 2e-8,
-                                    3e-8, 4e-8, 5e-8, 1e-7, 1.2e-7, 2e-7};
+/* CPU seconds per input byte of a piece at each libdeflate level, a guess on
+ * the slow side of a 2020s core (noise at level 10 runs at about 10 MB/s)
+ * until a stream has measured its own: used only to stop before a piece
+ * that would pass a time limit, never for the bytes. */
+static const double z_guess_rate[13] = {2e-9, 5e-9, 5e-9, 5e-9, 1e-8, 1e-8, 2e-8,
+                                        3e-8, 4e-8, 5e-8, 1e-7, 1.2e-7, 2e-7};
 
 struct PngZ {
     RsCtx *ctx;
@@ -46,6 +46,7 @@ struct PngZ {
     z_stream def;      /* that stream */
     bool def_ready;
     struct libdeflate_compressor *c[2]; /* smooth, noisy (NULL until needed) */
+    double rate[2];    /* CPU seconds per input byte of each (z_guess_rate, then measured) */
     uint8_t *in;       /* the piece being filled */
     size_t nin;
     uint8_t *out;      /* its compressed form */
@@ -79,6 +80,10 @@ PngZ *png_z_new(RsCtx *ctx, int level, bool packed, PngSinkFn sink, void *ud)
     if (packed)
         z->lv.smooth = z->lv.noisy = z->lv.packed;
     z->zlib = z->lv.smooth == Z_ZLIB9;
+    if (!z->zlib) {
+        z->rate[0] = z_guess_rate[z->lv.smooth];
+        z->rate[1] = z_guess_rate[z->lv.noisy];
+    }
     z->adler = 1;
     z->in = rs_malloc(ctx, z->lv.piece);
     z->cap_out = libdeflate_deflate_compress_bound(NULL, z->lv.piece) + 16;
@@ -245,19 +250,18 @@ static int z_flush(PngZ *z, bool last)
         z->header_sent = true;
     }
     int k = z->lv.noisy != z->lv.smooth && z_noisy(z->in, z->nin) ? 1 : 0;
-    int level = k ? z->lv.noisy : z->lv.smooth;
     /* a piece cannot stop part way (a tenth of a second at the slow levels):
      * stop before one that would pass a time limit */
     rs_count(z->ctx, z->nin);
-    if (rs_check_ahead(z->ctx, z_cpu_per_byte[level] * (double)z->nin) != RS_OK)
+    if (rs_check_ahead(z->ctx, z->rate[k] * (double)z->nin) != RS_OK)
         return RS_STOP;
-    if (!z->c[k] && !(z->c[k] = libdeflate_alloc_compressor(level)))
+    if (!z->c[k] && !(z->c[k] = libdeflate_alloc_compressor(k ? z->lv.noisy : z->lv.smooth)))
         return rs_fail(z->ctx, "out of memory");
     z->adler = libdeflate_adler32(z->adler, z->in, z->nin);
     double t0 = z->ctx->max_cpu > 0 || z->ctx->max_wall > 0 ? rs_clock_cpu() : -1;
     size_t n = libdeflate_deflate_compress(z->c[k], z->in, z->nin, z->out, z->cap_out - 8);
     if (t0 >= 0 && z->nin >= 4096)
-        z_cpu_per_byte[level] = (rs_clock_cpu() - t0) / (double)z->nin;
+        z->rate[k] = (rs_clock_cpu() - t0) / (double)z->nin;
     if (n == 0)
         return rs_fail(z->ctx, "PNG encoding failed (deflate)");
     if (!last) {

@@ -176,22 +176,25 @@ int rs_stop(RsCtx *ctx, RsLimit limit, const char *fmt, ...)
     return RS_STOP;
 }
 
-/* The first limit that is reached now, checked cheapest first. */
-static int check_limits(RsCtx *ctx)
+/* The first limit that is reached now, or `ahead` seconds from now, checked
+ * cheapest first. */
+static int check_limits(RsCtx *ctx, double ahead)
 {
     if (ctx->max_steps && *ctx->steps >= ctx->max_steps)
         return rs_stop(ctx, RS_LIMIT_STEPS, "step limit of %llu reached",
                        (unsigned long long)ctx->max_steps);
-    if (ctx->max_wall > 0 && rs_clock_wall() - ctx->wall_start >= ctx->max_wall)
+    if (ctx->max_wall > 0 && rs_clock_wall() - ctx->wall_start + ahead >= ctx->max_wall)
         return rs_stop(ctx, RS_LIMIT_WALL, "wall time limit of %g second%s reached",
                        ctx->max_wall, ctx->max_wall == 1 ? "" : "s");
-    if (ctx->max_cpu > 0 && rs_clock_cpu() >= ctx->max_cpu)
+    if (ctx->max_cpu > 0 && rs_clock_cpu() + ahead >= ctx->max_cpu)
         return rs_stop(ctx, RS_LIMIT_CPU, "CPU time limit of %g second%s reached", ctx->max_cpu,
                        ctx->max_cpu == 1 ? "" : "s");
     return RS_OK;
 }
 
-int rs_check(RsCtx *ctx)
+/* Charge the pending work, then check the limits (`ahead` seconds on) and
+ * the work hook. */
+static int check(RsCtx *ctx, double ahead)
 {
     if (ctx->stopped)
         return RS_STOP;
@@ -200,7 +203,7 @@ int rs_check(RsCtx *ctx)
     ctx->step_rem += w;
     *ctx->steps += ctx->step_rem / 64;
     ctx->step_rem %= 64;
-    if (check_limits(ctx) != RS_OK)
+    if (check_limits(ctx, ahead) != RS_OK)
         return RS_STOP;
     int why = ctx->tick ? ctx->tick(ctx->tick_ud, w) : 0;
     if (why) {
@@ -213,19 +216,14 @@ int rs_check(RsCtx *ctx)
     return RS_OK;
 }
 
+int rs_check(RsCtx *ctx)
+{
+    return check(ctx, 0);
+}
+
 int rs_check_ahead(RsCtx *ctx, double seconds)
 {
-    if (rs_check(ctx) != RS_OK)
-        return RS_STOP;
-    if (seconds <= 0)
-        return RS_OK;
-    if (ctx->max_wall > 0 && rs_clock_wall() - ctx->wall_start + seconds >= ctx->max_wall)
-        return rs_stop(ctx, RS_LIMIT_WALL, "wall time limit of %g second%s reached",
-                       ctx->max_wall, ctx->max_wall == 1 ? "" : "s");
-    if (ctx->max_cpu > 0 && rs_clock_cpu() + seconds >= ctx->max_cpu)
-        return rs_stop(ctx, RS_LIMIT_CPU, "CPU time limit of %g second%s reached", ctx->max_cpu,
-                       ctx->max_cpu == 1 ? "" : "s");
-    return RS_OK;
+    return check(ctx, seconds > 0 ? seconds : 0);
 }
 
 int rs_poll(RsCtx *ctx)
