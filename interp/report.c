@@ -8,7 +8,7 @@
 
 #include "core/sha256.h"
 #include "diag.h"
-#include "json.h"
+#include "core/json.h"
 
 #include <errno.h>
 #include <fcntl.h>

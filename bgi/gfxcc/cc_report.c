@@ -4,6 +4,7 @@
  * file beside the target and renamed into place. */
 #include "gfxcc.h"
 
+#include "core/json.h"
 #include "core/sha256.h"
 
 #include <errno.h>
@@ -19,62 +20,10 @@
 
 /* {====== JSON strings (invalid UTF-8 becomes U+FFFD) ======} */
 
-/* Length of the valid UTF-8 sequence at s (n bytes left), or 0. */
-static size_t utf8_len(const unsigned char *s, size_t n)
-{
-    size_t len = s[0] < 0x80 ? 1 : (s[0] >> 5) == 6 ? 2 : (s[0] >> 4) == 14 ? 3
-               : (s[0] >> 3) == 30 ? 4 : 0;
-    if (len == 0 || len > n)
-        return 0;
-    for (size_t i = 1; i < len; i++)
-        if ((s[i] & 0xC0) != 0x80)
-            return 0;
-    unsigned cp = len == 1 ? s[0] : len == 2 ? (s[0] & 31u) << 6 | (s[1] & 63u)
-                : len == 3 ? (s[0] & 15u) << 12 | (s[1] & 63u) << 6 | (s[2] & 63u)
-                : (s[0] & 7u) << 18 | (s[1] & 63u) << 12 | (s[2] & 63u) << 6 | (s[3] & 63u);
-    bool overlong = (len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) ||
-                    (len == 4 && cp < 0x10000);
-    if (overlong || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
-        return 0;
-    return len;
-}
-
-static void json_str_n(FILE *f, const char *str, size_t n)
-{
-    const unsigned char *s = (const unsigned char *)str;
-    fputc('"', f);
-    for (size_t i = 0; i < n;) {
-        unsigned char c = s[i];
-        if (c == '"' || c == '\\') {
-            fprintf(f, "\\%c", c);
-            i++;
-        } else if (c == '\n') {
-            fputs("\\n", f);
-            i++;
-        } else if (c == '\t') {
-            fputs("\\t", f);
-            i++;
-        } else if (c < 0x20 || c == 0x7F) {
-            fprintf(f, "\\u%04x", c);
-            i++;
-        } else {
-            size_t len = utf8_len(s + i, n - i);
-            if (len == 0) {
-                fputs("\\ufffd", f);
-                i++;
-            } else {
-                fwrite(s + i, 1, len, f);
-                i += len;
-            }
-        }
-    }
-    fputc('"', f);
-}
-
 static void json_str(FILE *f, const char *s)
 {
     if (s)
-        json_str_n(f, s, strlen(s));
+        json_write_str(f, s);
     else
         fputs("null", f);
 }
@@ -222,7 +171,7 @@ static void write_body(FILE *f, const CcOptions *o, const char *out_dir, const C
                "\"%s\", \"text\": ",
             r->out_total, r->out_kept, r->out_total > (long long)r->out_kept ? "true" : "false",
             hex);
-    json_str_n(f, r->out_text ? r->out_text : "", r->out_kept);
+    json_write_strn(f, r->out_text ? r->out_text : "", r->out_kept);
     fprintf(f, "}, \"steps\": 0, \"peak_memory_bytes\": %lld, \"cpu_seconds\": %.3f, "
                "\"seconds\": %.3f}\n",
             r->peak_memory, r->cpu_seconds, r->seconds);

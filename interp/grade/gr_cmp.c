@@ -6,7 +6,7 @@
 #include "codec/load.h"
 #include "codec/png_io.h"
 #include "gr_json.h"
-#include "json.h"
+#include "core/json.h"
 
 #include <errno.h>
 #include <math.h>

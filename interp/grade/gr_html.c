@@ -6,7 +6,7 @@
 #include "gr.h"
 
 #include "codec/png_io.h"
-#include "json.h"
+#include "core/json.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -1,7 +1,7 @@
 /* gr_json: a small recursive-descent JSON reader (see gr_json.h). */
 #include "gr_json.h"
 
-#include "json.h"
+#include "core/json.h"
 
 #include <errno.h>
 #include <math.h>

@@ -3,7 +3,7 @@
  * reading a submission's JSON back, so shards can be merged (see gr.h). */
 #include "gr.h"
 
-#include "json.h"
+#include "core/json.h"
 
 #include <math.h>
 #include <stdlib.h>

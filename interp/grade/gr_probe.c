@@ -8,7 +8,7 @@
 #include "codec/png_io.h"
 #include "gr_json.h"
 #include "interp.h"
-#include "json.h"
+#include "core/json.h"
 #include "resolve.h"
 
 #include <stdlib.h>

@@ -1,5 +1,5 @@
 /* json: JSON string output with UTF-8 repair (see json.h). */
-#include "json.h"
+#include "core/json.h"
 
 #include <string.h>
 
