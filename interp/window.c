@@ -62,6 +62,7 @@ void win_free(GfxWindow *w)
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 /* {====== SDL2, loaded when a window is first asked for ======}
@@ -392,15 +393,22 @@ static bool start_sdl(GfxWindow *w)
         snprintf(w->err, sizeof w->err, "%s", no_display);
         return false;
     }
-    if (SDL_Init(SDL_INIT_VIDEO) != 0)
-        return false;
-    /* when the display does not work, SDL falls back to drivers that show
-     * nothing */
-    const char *drv = SDL_GetCurrentVideoDriver();
-    if (!chosen && drv && (strcmp(drv, "offscreen") == 0 || strcmp(drv, "dummy") == 0)) {
-        snprintf(w->err, sizeof w->err, "%s", no_display);
+    /* When the display does not work, SDL falls back to drivers that show
+     * nothing. A busy X server also refuses connections for a moment (its
+     * queue of clients waiting to be accepted is full): try again for a
+     * second before saying there is no display. */
+    for (int attempt = 0;; attempt++) {
+        if (SDL_Init(SDL_INIT_VIDEO) != 0)
+            return false;
+        const char *drv = SDL_GetCurrentVideoDriver();
+        if (chosen || !drv || (strcmp(drv, "offscreen") != 0 && strcmp(drv, "dummy") != 0))
+            break;
         SDL_Quit();
-        return false;
+        if (attempt == 10) {
+            snprintf(w->err, sizeof w->err, "%s", no_display);
+            return false;
+        }
+        nanosleep(&(struct timespec){0, 100 * 1000 * 1000}, NULL);
     }
     w->wake = SDL_RegisterEvents(1);
     w->win = SDL_CreateWindow("gfxlab", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, 320,
