@@ -710,6 +710,14 @@ Value bi_call(Interp *I, const Builtin *bi, const Ast *call, Value *args, const 
     return r;
 }
 
+const BiQuick *bi_quick_of(const Builtin *b)
+{
+    for (const BiQuick *q = bi_draw_quick; q->fn; q++)
+        if (q->fn == b->fn)
+            return q;
+    return NULL;
+}
+
 /* {====== Accessors ======} */
 
 double bi_num(BiArgs *a, int i)

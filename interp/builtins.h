@@ -142,6 +142,27 @@ extern const Builtin bi_grade_table[];   /* grade/gr_spec.c */
 extern const Builtin bi_color_table[];
 extern const BiConst bi_color_consts[];
 
+/* {====== Quick calls ======}
+ * A builtin may have a quick form for its common case. The evaluator tries
+ * it for a call with positional arguments only and no block: it gets the
+ * evaluated arguments and either does the whole call, stores its result in
+ * *out and returns true, or returns false having changed nothing, and the
+ * call goes through bi_call. A quick form raises no error, runs no script
+ * code, allocates nothing and has exactly the effects of the full call,
+ * the work it counts included. It runs without the call record and without
+ * bi_call's poll of the time limits, so it must be short and bounded (one
+ * pixel, not a fill); limits are still reached through the work it counts
+ * and the evaluator's steps. */
+typedef bool (*BiQuickFn)(Interp *I, const Value *args, int nargs, Value *out);
+typedef struct BiQuick {
+    BiFn fn;               /* the builtin's full form (its table row's fn) */
+    BiQuickFn quick;
+} BiQuick;
+
+/* The quick form of b, or NULL (the tables are in each bi_*.c). */
+const BiQuick *bi_quick_of(const Builtin *b);
+extern const BiQuick bi_draw_quick[];
+
 /* {====== Transforms in effect (bi_xform.c) ======} */
 
 /* Does builtin b make a transform (translate, rotate, ...), so that a call

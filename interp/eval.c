@@ -836,6 +836,73 @@ static Value h_call_builtin(Interp *I, const Ast *n)
     return call_builtin(I, n->a->ref, n);
 }
 
+/* A call of a builtin with a quick form (builtins.h; n->ref is its
+ * BiQuick), positional arguments only and no block: the arguments are
+ * evaluated onto the stack (kept there for the collector) and the quick
+ * form tried; when it declines, bi_call makes the call with them. */
+static Value h_call_quick(Interp *I, const Ast *n)
+{
+    size_t base = I->sp;
+    int nargs = n->nitems;
+    if (base + (size_t)nargs > I->cap)
+        interp_reserve(I, (size_t)nargs);
+    for (int i = 0; i < nargs; i++) {
+        Value v = EVAL(n->items[i]);
+        /* evaluation leaves sp where it was, so the room reserved is still there */
+        I->stack[I->sp++] = v;
+    }
+    Value r;
+    if (!((const BiQuick *)n->ref)->quick(I, &I->stack[base], nargs, &r))
+        r = bi_call(I, n->a->ref, n, &I->stack[base], (const Ast **)n->items, nargs, NULL);
+    I->sp = base;
+    return r;
+}
+
+/* A leaf argument: a number, a local, a global or a constant (RED). */
+static bool is_leaf(const Ast *c)
+{
+    return c->kind == AST_NUM ||
+           (c->kind == AST_IDENT &&
+            (c->scope == SC_LOCAL || c->scope == SC_GLOBAL || c->scope == SC_CONST));
+}
+
+enum { QUICK_LEAVES = 4 }; /* most arguments h_call_quick_leaves takes */
+
+/* The same when every argument is a leaf: reading one runs no code and
+ * meets no collection, so the values are read into a C array and go onto
+ * the stack only when the quick form declines. */
+static Value h_call_quick_leaves(Interp *I, const Ast *n)
+{
+    Value args[QUICK_LEAVES];
+    int nargs = n->nitems;
+    for (int i = 0; i < nargs; i++) {
+        const Ast *arg = n->items[i];
+        args[i] = arg->run == (void (*)(void))h_const ? ((const BiConst *)arg->ref)->value
+                                                      : operand(I, arg);
+    }
+    Value r;
+    if (((const BiQuick *)n->ref)->quick(I, args, nargs, &r))
+        return r;
+    size_t base = I->sp;
+    interp_reserve(I, (size_t)nargs);
+    memcpy(&I->stack[base], args, sizeof(Value) * (size_t)nargs);
+    I->sp = base + (size_t)nargs;
+    r = bi_call(I, n->a->ref, n, &I->stack[base], (const Ast **)n->items, nargs, NULL);
+    I->sp = base;
+    return r;
+}
+
+/* The handler of a call of builtin bi with a quick form. */
+static EvalFn quick_handler(const Ast *n)
+{
+    if (n->nitems > QUICK_LEAVES)
+        return h_call_quick;
+    for (int i = 0; i < n->nitems; i++)
+        if (!is_leaf(n->items[i]))
+            return h_call_quick;
+    return h_call_quick_leaves;
+}
+
 static Value h_bad_expr(Interp *I, const Ast *n)
 {
     rt_error(I, n, "cannot evaluate a %s here", ast_kind_name(n->kind));
@@ -1025,7 +1092,8 @@ static EvalFn expr_handler(const Ast *n)
     case AST_UNARY: return eval_unary;
     case AST_CALL:
         if (n->a->kind == AST_IDENT && n->a->scope == SC_BUILTIN)
-            return h_call_builtin;
+            return !n->b && positional(n) && bi_quick_of(n->a->ref) ? quick_handler(n)
+                                                                    : h_call_builtin;
         return n->a->kind == AST_IDENT && (n->a->scope == SC_LOCAL || n->a->scope == SC_GLOBAL) &&
                        !n->b && positional(n)
                    ? h_call_pos
@@ -1586,6 +1654,8 @@ void ev_prepare(Ast *n)
     }
     n->run = is_statement(n->kind) ? (void (*)(void))stmt_handler(n)
                                    : (void (*)(void))expr_handler(n);
+    if (n->run == (void (*)(void))h_call_quick || n->run == (void (*)(void))h_call_quick_leaves)
+        n->ref = (void *)bi_quick_of(n->a->ref);
     ev_prepare(n->a);
     ev_prepare(n->b);
     ev_prepare(n->c);

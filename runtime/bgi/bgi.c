@@ -154,12 +154,6 @@ int bgi_getmaxcolor(void)
     return 15;
 }
 
-BgiColor bgi_color_index(int c)
-{
-    BgiColor k = {c & 15, {0, 0, 0, 255}};
-    return k;
-}
-
 static uint8_t clamp_byte(int v)
 {
     return (uint8_t)(v < 0 ? 0 : v > 255 ? 255 : v);
@@ -171,25 +165,11 @@ BgiColor bgi_color_rgba(int r, int g, int b, int a)
     return k;
 }
 
-RsPaint bgi_paint(const ImgDoc *d, BgiColor col, RsOp op)
-{
-    if (col.index >= 0)
-        return rs_paint_index(&d->pal, col.index, op);
-    return rs_paint_rgba(col.rgba, op);
-}
-
 void bgi_canvas(const BgiState *st, ImgDoc *d, RsCanvas *c)
 {
     img_doc_canvas(d, c);
     if (st->vp_clip)
         rs_canvas_clip(c, st->vp_left, st->vp_top, st->vp_right, st->vp_bottom);
-}
-
-void bgi_to_device(const BgiState *st, double x, double y, double *dx, double *dy)
-{
-    const double *m = st->m;
-    *dx = m[0] * x + m[2] * y + m[4] + st->vp_left;
-    *dy = m[1] * x + m[3] * y + m[5] + st->vp_top;
 }
 
 /* {====== Settings ======} */

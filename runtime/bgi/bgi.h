@@ -195,17 +195,33 @@ int bgi_getmaxcolor(void);
 
 /* Colour helpers. An integer colour uses its low 4 bits (c & 15: 16 is
  * BLACK, -1 is WHITE), as the 4 EGA/VGA bit planes do. */
-BgiColor bgi_color_index(int c);
+static inline BgiColor bgi_color_index(int c)
+{
+    BgiColor k = {c & 15, {0, 0, 0, 255}};
+    return k;
+}
 BgiColor bgi_color_rgba(int r, int g, int b, int a);
 
 /* The RsPaint of a colour with a write op (palette RGB from d). */
-RsPaint bgi_paint(const ImgDoc *d, BgiColor col, RsOp op);
+static inline RsPaint bgi_paint(const ImgDoc *d, BgiColor col, RsOp op)
+{
+    if (col.index >= 0)
+        return rs_paint_index(&d->pal, col.index, op);
+    return rs_paint_rgba(col.rgba, op);
+}
 
 /* A canvas on d's current layer, clipped to the viewport if clip is on. */
 void bgi_canvas(const BgiState *st, ImgDoc *d, RsCanvas *c);
 
-/* Map a user point to canvas pixels (transform, then viewport origin). */
-void bgi_to_device(const BgiState *st, double x, double y, double *dx, double *dy);
+/* Map a user point to canvas pixels (transform, then viewport origin).
+ * Inline: putpixel and getpixel map one point per call. */
+static inline void bgi_to_device(const BgiState *st, double x, double y, double *dx,
+                                 double *dy)
+{
+    const double *m = st->m;
+    *dx = m[0] * x + m[2] * y + m[4] + st->vp_left;
+    *dy = m[1] * x + m[3] * y + m[5] + st->vp_top;
+}
 
 /* {====== Settings (bgi.c) ======} */
 

@@ -29,9 +29,16 @@ static int exact_pt(const BgiState *st, double x, double y, int *X, int *Y)
     return 1;
 }
 
+#if defined(__GNUC__)
+#define ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define ALWAYS_INLINE inline
+#endif
+
 /* A user point rounded to the nearest device pixel (putpixel, seeds).
- * Returns 0 if it is far outside any canvas. */
-static int round_pt(const BgiState *st, double x, double y, int *X, int *Y)
+ * Returns 0 if it is far outside any canvas. Inline: putpixel maps one
+ * point per call. */
+static ALWAYS_INLINE int round_pt(const BgiState *st, double x, double y, int *X, int *Y)
 {
     double dx, dy;
     bgi_to_device(st, x, y, &dx, &dy);
@@ -272,12 +279,30 @@ void bgi_clearviewport(BgiState *st, ImgDoc *d)
 int bgi_putpixel(RsCtx *ctx, BgiState *st, ImgDoc *d, int x, int y, BgiColor col)
 {
     (void)ctx;
-    RsCanvas c;
     int X, Y;
-    bgi_canvas(st, d, &c);
+    if (!round_pt(st, x, y, &X, &Y))
+        return RS_OK;
     RsPaint p = bgi_paint(d, col, RS_OP_COPY);
-    if (round_pt(st, x, y, &X, &Y))
+    const ImgLayer *l = d->layers[d->current];
+    if (!l->img || p.op != RS_OP_COPY) { /* a mask being painted, or a blend */
+        RsCanvas c;
+        bgi_canvas(st, d, &c);
         rs_plot(&c, X, Y, &p);
+        return RS_OK;
+    }
+    /* the common case, as rs_plot on bgi_canvas would do it: one clip test
+     * (the layer, and the viewport when clipping), the pixel counted, and
+     * its colour and palette index written in place */
+    if (X < 0 || Y < 0 || X >= l->img->w || Y >= l->img->h)
+        return RS_OK;
+    if (st->vp_clip &&
+        (X < st->vp_left || X > st->vp_right || Y < st->vp_top || Y > st->vp_bottom))
+        return RS_OK;
+    if (d->ctx && rs_tick(d->ctx, 1) != RS_OK)
+        return RS_OK; /* stopped: the caller sees ctx->stopped */
+    memcpy(rs_px(l->img, X, Y), p.rgba, 4);
+    if (l->index)
+        l->index[(size_t)Y * (size_t)d->w + (size_t)X] = p.index;
     return RS_OK;
 }
 

@@ -61,26 +61,6 @@ void rs_canvas_clip(RsCanvas *c, int x0, int y0, int x1, int y1)
         c->cy1 = y1;
 }
 
-RsPaint rs_paint_index(const RsPalette *pal, int index, RsOp op)
-{
-    RsPaint p;
-    index &= 15;
-    memcpy(p.rgba, pal->rgb[index], 3);
-    p.rgba[3] = 255;
-    p.index = (uint8_t)index;
-    p.op = (uint8_t)op;
-    return p;
-}
-
-RsPaint rs_paint_rgba(const uint8_t rgba[4], RsOp op)
-{
-    RsPaint p;
-    memcpy(p.rgba, rgba, 4);
-    p.index = RS_NOINDEX;
-    p.op = (uint8_t)(op == RS_OP_COPY && rgba[3] < 255 ? RS_OP_OVER : op);
-    return p;
-}
-
 /* Source-over of colour s (alpha sa 0..255) onto pixel d, straight alpha. */
 static void blend_over(uint8_t *d, const uint8_t *s, int sa)
 {

@@ -18,6 +18,7 @@
 #include "rs.h"
 
 #include <stdint.h>
+#include <string.h>
 
 #define RS_NOINDEX 0xFF /* index-plane value: not a palette pixel */
 
@@ -71,11 +72,28 @@ void rs_canvas_init(RsCanvas *c, RsImage *img, uint8_t *index, size_t index_stri
 /* Narrow the clip rectangle (inclusive); it is intersected with the image. */
 void rs_canvas_clip(RsCanvas *c, int x0, int y0, int x1, int y1);
 
-/* Paint for palette entry `index` (0..15) with op. */
-RsPaint rs_paint_index(const RsPalette *pal, int index, RsOp op);
+/* Paint for palette entry `index` (0..15) with op. (Inline, as the next:
+ * one-pixel calls build a paint per pixel.) */
+static inline RsPaint rs_paint_index(const RsPalette *pal, int index, RsOp op)
+{
+    RsPaint p;
+    index &= 15;
+    memcpy(p.rgba, pal->rgb[index], 3);
+    p.rgba[3] = 255;
+    p.index = (uint8_t)index;
+    p.op = (uint8_t)op;
+    return p;
+}
 
 /* Paint for a direct colour; alpha < 255 turns COPY into OVER. */
-RsPaint rs_paint_rgba(const uint8_t rgba[4], RsOp op);
+static inline RsPaint rs_paint_rgba(const uint8_t rgba[4], RsOp op)
+{
+    RsPaint p;
+    memcpy(p.rgba, rgba, 4);
+    p.index = RS_NOINDEX;
+    p.op = (uint8_t)(op == RS_OP_COPY && rgba[3] < 255 ? RS_OP_OVER : op);
+    return p;
+}
 
 /* Write one pixel, clipped. */
 void rs_plot(RsCanvas *c, int x, int y, const RsPaint *p);
