@@ -733,7 +733,7 @@ static inline __attribute__((always_inline)) Value run_frame(Interp *I, ObjFn *f
     I->cur_src = fn->src;
     if (defaults)
         fill_defaults(I, fn);
-    int st = ev_exec_block(I, fn->decl->a);
+    int st = EXEC(fn->decl->a); /* the body block's handler, as ev_exec_block chooses */
     /* word by word: I->ret was stored as two words, and a 16-byte load of
      * them (or of a nil built in memory) would wait for both stores */
     Value r;
@@ -926,13 +926,17 @@ static EvalFn ident_handler(const Ast *n)
 
 /* {====== Arithmetic trees ======}
  * An expression made only of + - * / % over number literals, locals and
- * globals, with at least two operators (s + i * 2 % 7), is computed by one
- * function on doubles, without a handler call and a Value per node. The
- * operations and their order are those of the node handlers, so the result
- * is the same number; anything else (a variable that is not a number, a
- * division by zero) is left to the node handlers, which raise or take the
- * general path (the leaves have no side effects, so reading them again is
- * harmless). */
+ * globals, with at least two operators (s + i * 2 % 7), is computed on
+ * doubles, without a Value per node. Its inner operator nodes run as
+ * ArithFn, one per operator and operand shapes (chosen by ev_prepare, see
+ * arith_mark), which read their leaves in place and call the inner nodes
+ * below them directly; the root is h_arith (or a comparison, h_arith_lt
+ * ...), whose ArithFn is in root->ref. The operations and their order are
+ * those of the node handlers, so the result is the same number; anything
+ * else (a variable that is not a number, a division by zero) sets *bad,
+ * and arith_value evaluates the tree again the general way, which raises
+ * or takes the slow path (the leaves have no side effects, so reading them
+ * again is harmless). */
 
 /* The number of operators of such a tree, or -1 if n is not one. */
 static int arith_ops(const Ast *n)
@@ -948,53 +952,107 @@ static int arith_ops(const Ast *n)
     return a < 0 || b < 0 ? -1 : a + b + 1;
 }
 
-static double arith(Interp *I, const Ast *n, bool *bad);
+typedef double (*ArithFn)(Interp *, const Ast *, bool *);
 
-/* A leaf in place, an operator by a call. */
+/* Operands by shape: l a local, g a global, k a number literal, e an inner
+ * operator node (its ArithFn in run). */
+#define AR_l(c) ar_slot(&LOCAL_OF(c), bad)
+#define AR_g(c) ar_slot(&GLOBAL_OF(c), bad)
+#define AR_k(c) ((c)->num)
+#define AR_e(c) (((ArithFn)(c)->run)(I, (c), bad))
+
+static inline double ar_slot(const Value *p, bool *bad)
+{
+    if (p->type != VAL_NUM)
+        *bad = true;
+    return num_bits(p->as.bits);
+}
+
+#define AR_add(x, y) ((x) + (y))
+#define AR_sub(x, y) ((x) - (y))
+#define AR_mul(x, y) ((x) * (y))
+#define AR_div(x, y) ((y) == 0 ? (*bad = true, 0) : (x) / (y))
+#define AR_mod(x, y) ((y) == 0 ? (*bad = true, 0) : (x) - fast_floor((x) / (y)) * (y))
+
+#define AR_FN(op, sa, sb)                                                  \
+    static double ar_##op##_##sa##sb(Interp *I, const Ast *n, bool *bad)   \
+    {                                                                      \
+        (void)I, (void)bad; /* unused by the shapes without a variable */    \
+        double x = AR_##sa(n->a), y = AR_##sb(n->b);                       \
+        return AR_##op(x, y);                                              \
+    }
+#define AR_FNS(op)                                                                         \
+    AR_FN(op, l, l) AR_FN(op, l, g) AR_FN(op, l, k) AR_FN(op, l, e)                        \
+    AR_FN(op, g, l) AR_FN(op, g, g) AR_FN(op, g, k) AR_FN(op, g, e)                        \
+    AR_FN(op, k, l) AR_FN(op, k, g) AR_FN(op, k, k) AR_FN(op, k, e)                        \
+    AR_FN(op, e, l) AR_FN(op, e, g) AR_FN(op, e, k) AR_FN(op, e, e)
+#define AR_ROW(op)                                                                         \
+    {{ar_##op##_ll, ar_##op##_lg, ar_##op##_lk, ar_##op##_le},                             \
+     {ar_##op##_gl, ar_##op##_gg, ar_##op##_gk, ar_##op##_ge},                             \
+     {ar_##op##_kl, ar_##op##_kg, ar_##op##_kk, ar_##op##_ke},                             \
+     {ar_##op##_el, ar_##op##_eg, ar_##op##_ek, ar_##op##_ee}}
+
+AR_FNS(add)
+AR_FNS(sub)
+AR_FNS(mul)
+AR_FNS(div)
+AR_FNS(mod)
+
+/* [operator][shape of a][shape of b] */
+static const ArithFn arith_fns[5][4][4] = {AR_ROW(add), AR_ROW(sub), AR_ROW(mul),
+                                           AR_ROW(div), AR_ROW(mod)};
+
+/* The shape index of an operand of an arithmetic tree. */
+static int ar_shape(const Ast *c)
+{
+    if (c->kind == AST_IDENT)
+        return c->scope == SC_LOCAL ? 0 : 1;
+    return c->kind == AST_NUM ? 2 : 3;
+}
+
+/* The entry of arith_fns for the operator node n. */
+static const ArithFn *arith_fn_of(const Ast *n)
+{
+    int op = n->op == '+' ? 0 : n->op == '-' ? 1 : n->op == '*' ? 2 : n->op == '/' ? 3 : 4;
+    return &arith_fns[op][ar_shape(n->a)][ar_shape(n->b)];
+}
+
+/* An operand of a comparison root: a leaf in place, an operator node by
+ * its ArithFn. */
 static inline double arith_of(Interp *I, const Ast *c, bool *bad)
 {
     if (c->kind == AST_NUM)
         return c->num;
-    if (c->kind == AST_IDENT) {
-        const Value *p = c->scope == SC_LOCAL ? &LOCAL_OF(c) : &GLOBAL_OF(c);
-        if (p->type != VAL_NUM)
-            *bad = true;
-        return num_bits(p->as.bits);
-    }
-    return arith(I, c, bad);
+    if (c->kind == AST_IDENT)
+        return c->scope == SC_LOCAL ? AR_l(c) : AR_g(c);
+    return AR_e(c);
 }
 
-/* An operator node of an arithmetic tree. */
-static double arith(Interp *I, const Ast *n, bool *bad)
+static bool is_arith_op(const Ast *n)
 {
-    double x = arith_of(I, n->a, bad), y = arith_of(I, n->b, bad);
-    switch (n->op) {
-    case '+': return x + y;
-    case '-': return x - y;
-    case '*': return x * y;
-    case '/':
-        if (y == 0)
-            *bad = true;
-        return y == 0 ? 0 : x / y;
-    default:
-        if (y == 0)
-            *bad = true;
-        return y == 0 ? 0 : x - fast_floor(x / y) * y;
-    }
+    return n->kind == AST_BINARY && (n->op == '+' || n->op == '-' || n->op == '*' ||
+                                     n->op == '/' || n->op == '%');
 }
 
-static EvalFn shaped_handler(const Ast *n);
-
-__attribute__((noinline)) static Value arith_slow(Interp *I, const Ast *n)
+/* The general evaluation of a node of an arithmetic tree (or of a
+ * comparison of two), as the node handlers do it: operands left to right,
+ * then ev_binop, which raises or takes the slow path. */
+__attribute__((noinline)) static Value arith_value(Interp *I, const Ast *n)
 {
-    return shaped_handler(n)(I, n);
+    if (n->kind != AST_BINARY)
+        return EVAL(n); /* a leaf: its own handler */
+    Value a = arith_value(I, n->a);
+    interp_push(I, a);
+    Value b = arith_value(I, n->b);
+    interp_popn(I, 1);
+    return ev_binop(I, n, n->op, a, b);
 }
 
 static Value h_arith(Interp *I, const Ast *n)
 {
     bool bad = false;
-    double v = arith(I, n, &bad);
-    return bad ? arith_slow(I, n) : val_num(v);
+    double v = (*(const ArithFn *)n->ref)(I, n, &bad);
+    return bad ? arith_value(I, n) : val_num(v);
 }
 
 /* A comparison of two arithmetic trees (or leaves). */
@@ -1003,12 +1061,30 @@ static Value h_arith(Interp *I, const Ast *n)
     {                                                                     \
         bool bad = false;                                                 \
         double x = arith_of(I, n->a, &bad), y = arith_of(I, n->b, &bad);  \
-        return bad ? arith_slow(I, n) : val_bool(x cmp y);                \
+        return bad ? arith_value(I, n) : val_bool(x cmp y);               \
     }
 ARITH_CMP(lt, <)
 ARITH_CMP(le, <=)
 ARITH_CMP(gt, >)
 ARITH_CMP(ge, >=)
+
+/* After ev_prepare has prepared n and its children: when n is the root of
+ * an arithmetic tree or a comparison of two, its operator children run as
+ * ArithFn (their own children were marked when they were prepared, as
+ * roots). */
+static void arith_mark(Ast *n)
+{
+    EvalFn f = (EvalFn)n->run;
+    if (f != h_arith && f != h_arith_lt && f != h_arith_le && f != h_arith_gt &&
+        f != h_arith_ge)
+        return;
+    if (f == h_arith)
+        n->ref = (void *)arith_fn_of(n);
+    if (is_arith_op(n->a))
+        n->a->run = (void (*)(void))*arith_fn_of(n->a);
+    if (is_arith_op(n->b))
+        n->b->run = (void (*)(void))*arith_fn_of(n->b);
+}
 
 /* The shape of an operand for the shaped handlers: 'l' local, 'g' global,
  * 'k' number literal, 'e' an expression that is none of these and no other
@@ -1034,6 +1110,8 @@ static char operand_shape(const Ast *c)
      : sa == 'e' && sb == 'e' ? h_##name##_ee                                   \
      : sb == 'k'              ? h_##name##_k                                    \
                               : h_##name)
+
+static EvalFn shaped_handler(const Ast *n);
 
 static EvalFn binary_handler(const Ast *n)
 {
@@ -1187,15 +1265,25 @@ static void exec_let(Interp *I, const Ast *n)
 
 /* {====== Control flow ======} */
 
+/* A condition's truth; comparisons give booleans, tested first. */
+static inline bool test(Interp *I, const Ast *c)
+{
+    Value v = EVAL(c);
+    return v.type == VAL_BOOL ? v.as.b : val_truthy(v);
+}
+
+/* The branches are blocks, run by their own handlers (x_block1 for one
+ * statement, x_block_xf when they hold transform statements: what
+ * ev_exec_block would choose). */
 static int exec_if(Interp *I, const Ast *n)
 {
     for (;;) {
-        if (val_truthy(EVAL(n->a)))
-            return ev_exec_block(I, n->b);
+        if (test(I, n->a))
+            return EXEC(n->b);
         if (!n->c)
             return EV_NORMAL;
         if (n->c->kind != AST_IF)
-            return ev_exec_block(I, n->c);
+            return EXEC(n->c);
         n = n->c;
     }
 }
@@ -1326,6 +1414,14 @@ static int exec_for_c(Interp *I, const Ast *n)
 static int exec_return(Interp *I, const Ast *n)
 {
     I->ret = n->a ? EVAL(n->a) : val_nil();
+    return EV_RETURN;
+}
+
+/* return x, x a local: read in place */
+static int x_return_local(Interp *I, const Ast *n)
+{
+    Value v = LOCAL_OF(n->a);
+    I->ret = v.type == VAL_UNDEF ? unset(I, n->a) : v;
     return EV_RETURN;
 }
 
@@ -1502,7 +1598,7 @@ static inline Value rhs_value(Interp *I, const Ast *e)
 {
     if (e->run == (void (*)(void))h_arith) {
         bool bad = false;
-        double v = arith(I, e, &bad);
+        double v = (*(const ArithFn *)e->ref)(I, e, &bad);
         if (!bad)
             return val_num(v);
     }
@@ -1580,6 +1676,14 @@ static int x_block1(Interp *I, const Ast *n)
     return EXEC(s);
 }
 
+static inline int block_items(Interp *I, const Ast *block);
+
+/* A block of two or more statements without transform statements. */
+static int x_block(Interp *I, const Ast *n)
+{
+    return block_items(I, n);
+}
+
 static int x_block0(Interp *I, const Ast *n)
 {
     (void)I;
@@ -1623,13 +1727,15 @@ static ExecFn stmt_handler(const Ast *n)
     case AST_FOR_C: return exec_for_c;
     case AST_BREAK: return x_break;
     case AST_CONTINUE: return x_continue;
-    case AST_RETURN: return exec_return;
+    case AST_RETURN:
+        return n->a && n->a->kind == AST_IDENT && n->a->scope == SC_LOCAL ? x_return_local
+                                                                           : exec_return;
     case AST_FN: return x_fn;
     case AST_WITH: return exec_with;
     case AST_BLOCK:
         if (block_has_xform_stmt(n))
             return x_block_xf;
-        return n->nitems == 1 ? x_block1 : n->nitems == 0 ? x_block0 : ev_exec_block;
+        return n->nitems == 1 ? x_block1 : n->nitems == 0 ? x_block0 : x_block;
     default: return x_bad;
     }
 }
@@ -1662,6 +1768,8 @@ void ev_prepare(Ast *n)
     ev_prepare(n->d);
     for (int i = 0; i < n->nitems && n->kind != AST_STR; i++)
         ev_prepare(n->items[i]);
+    if (n->kind == AST_BINARY)
+        arith_mark(n);
 }
 
 int ev_exec_block(Interp *I, const Ast *block)
