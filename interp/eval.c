@@ -711,9 +711,10 @@ __attribute__((noinline)) _Noreturn static void c_stack_full(Interp *I, const As
  * stack sooner than the depth limit. */
 static inline void stack_check(Interp *I, const Ast *call)
 {
-    uintptr_t here = interp_stack_here();
-    size_t used = here < I->stack_base ? I->stack_base - here : here - I->stack_base;
-    if (I->stack_room && used > I->stack_room)
+    /* used > room, either way the stack grows: here is outside
+     * [base - room, base + room] (one unsigned comparison) */
+    uintptr_t here = interp_stack_here(), room = I->stack_room;
+    if (here - (I->stack_base - room) > 2 * room && room)
         c_stack_full(I, call);
 }
 
@@ -1288,6 +1289,31 @@ static int exec_if(Interp *I, const Ast *n)
     }
 }
 
+/* if x < k (<= > >=), x a local, k a number literal: compared in place;
+ * anything but a number in x goes to exec_if, which raises or compares
+ * the general way. */
+static int x_if_lk(Interp *I, const Ast *n)
+{
+    const Ast *c = n->a;
+    const Value *p = &LOCAL_OF(c->a);
+    if (p->type != VAL_NUM)
+        return exec_if(I, n);
+    double x = num_bits(p->as.bits), y = c->b->num;
+    bool t = c->op == '<' ? x < y : c->op == OP_LE ? x <= y : c->op == '>' ? x > y : x >= y;
+    if (t)
+        return EXEC(n->b);
+    return n->c ? EXEC(n->c) : EV_NORMAL; /* an else block, or the next if's handler */
+}
+
+/* The handler of an if: x_if_lk for a comparison of a local with a number. */
+static ExecFn if_handler(const Ast *n)
+{
+    const Ast *c = n->a;
+    bool cmp = c->kind == AST_BINARY &&
+               (c->op == '<' || c->op == OP_LE || c->op == '>' || c->op == OP_GE);
+    return cmp && operand_shape(c->a) == 'l' && operand_shape(c->b) == 'k' ? x_if_lk : exec_if;
+}
+
 /* One loop iteration's bookkeeping; returns true if the loop must stop
  * with *st as its status. */
 static inline bool loop_tail(Interp *I, int *st)
@@ -1678,10 +1704,25 @@ static int x_block1(Interp *I, const Ast *n)
 
 static inline int block_items(Interp *I, const Ast *block);
 
-/* A block of two or more statements without transform statements. */
+/* A block of three or more statements without transform statements. */
 static int x_block(Interp *I, const Ast *n)
 {
     return block_items(I, n);
+}
+
+/* The same of two statements (a function's body, often), unrolled. */
+static int x_block2(Interp *I, const Ast *n)
+{
+    const Ast *s = n->items[0];
+    I->cur_stmt = s;
+    step(I);
+    int st = EXEC(s);
+    if (st != EV_NORMAL)
+        return st;
+    s = n->items[1];
+    I->cur_stmt = s;
+    step(I);
+    return EXEC(s);
 }
 
 static int x_block0(Interp *I, const Ast *n)
@@ -1721,7 +1762,7 @@ static ExecFn stmt_handler(const Ast *n)
     case AST_LET: return x_let;
     case AST_INCDEC:
         return n->a->kind == AST_IDENT && n->a->scope == SC_LOCAL ? x_incdec_local : x_incdec;
-    case AST_IF: return exec_if;
+    case AST_IF: return if_handler(n);
     case AST_WHILE: return exec_while;
     case AST_FOR_IN: return exec_for_in;
     case AST_FOR_C: return exec_for_c;
@@ -1735,7 +1776,10 @@ static ExecFn stmt_handler(const Ast *n)
     case AST_BLOCK:
         if (block_has_xform_stmt(n))
             return x_block_xf;
-        return n->nitems == 1 ? x_block1 : n->nitems == 0 ? x_block0 : x_block;
+        return n->nitems == 1   ? x_block1
+               : n->nitems == 2 ? x_block2
+               : n->nitems == 0 ? x_block0
+                                : x_block;
     default: return x_bad;
     }
 }
