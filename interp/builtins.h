@@ -248,7 +248,12 @@ int *bi_scratch_ints(Interp *I, size_t n);
 TxtFonts *bi_fonts(Interp *I);
 
 /* BGI colours <-> colour values. */
-BgiColor bi_to_bgi(Color c);
+static inline BgiColor bi_to_bgi(Color c)
+{
+    if (c.index != COLOR_RGB)
+        return bgi_color_index(c.index);
+    return bgi_color_rgba(c.r, c.g, c.b, c.a);
+}
 Value bi_from_bgi(Interp *I, BgiColor c);
 
 /* Run the call's trailing block in the caller's scope. Returns the exit

@@ -1342,6 +1342,7 @@ static int exec_while(Interp *I, const Ast *n)
 }
 
 static int x_block1(Interp *I, const Ast *n);
+static int x_expr(Interp *I, const Ast *n);
 
 static int loop_numbers(Interp *I, const Ast *n, double a, double b, double s)
 {
@@ -1360,7 +1361,13 @@ static int loop_numbers(Interp *I, const Ast *n, double a, double b, double s)
         if (one) {
             I->cur_stmt = one;
             step(I);
-            st = EXEC(one);
+            if (one->run == (void (*)(void))x_expr) { /* a call: what x_expr does */
+                EVAL(one->a);
+                st = I->pending;
+                I->pending = EV_NORMAL;
+            } else {
+                st = EXEC(one);
+            }
         } else {
             st = EXEC(n->b);
         }

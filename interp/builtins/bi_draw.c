@@ -39,13 +39,6 @@ static void check(Interp *I, int rc)
         interp_rs_fail(I, rc);
 }
 
-BgiColor bi_to_bgi(Color c)
-{
-    if (c.index != COLOR_RGB)
-        return bgi_color_index(c.index);
-    return bgi_color_rgba(c.r, c.g, c.b, c.a);
-}
-
 Value bi_from_bgi(Interp *I, BgiColor c)
 {
     if (c.index >= 0) {
