@@ -187,6 +187,16 @@ if(GFX_STATIC_RUNTIME_LIBS)
   set_property(TARGET gfxlab PROPERTY GFX_LINK_STATIC ON)
   target_link_options(gfxlab PRIVATE -Wl,--as-needed)
 endif()
+# Start-up: relative relocations packed (DT_RELR, glibc 2.36 and binutils
+# 2.38 on): the loader reads a few hundred bytes for them instead of
+# 150 KB, and the program stays position-independent.
+include(CheckCSourceCompiles)
+set(CMAKE_REQUIRED_LINK_OPTIONS -Wl,-z,pack-relative-relocs)
+check_c_source_compiles("int main(void) { return 0; }" GFX_HAVE_RELR)
+unset(CMAKE_REQUIRED_LINK_OPTIONS)
+if(GFX_HAVE_RELR)
+  target_link_options(gfxlab PRIVATE -Wl,-z,pack-relative-relocs)
+endif()
 
 if(GFX_FUZZ)
   add_executable(fuzz_script ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_script.c)

@@ -779,12 +779,39 @@ static void *job_thread(void *ud)
     return NULL;
 }
 
+/* The main thread's stack grows on demand up to RLIMIT_STACK, and Linux
+ * leaves at least 128 MiB free below it when a program starts (the gap
+ * before the first mapping). A stack that fits in that gap needs only the
+ * soft limit raised: no thread to start and hand the run over to, which
+ * on a busy machine costs a wait for a core. The old limit is put back for
+ * the processes the run starts. */
+enum { MAIN_STACK_MAX = 112 << 20 };
+
+static bool main_stack_fits(size_t stack, struct rlimit *old)
+{
+    if (getrlimit(RLIMIT_STACK, old) != 0)
+        return false;
+    if (old->rlim_cur == RLIM_INFINITY || old->rlim_cur >= stack)
+        return true;
+    if (stack > MAIN_STACK_MAX || (old->rlim_max != RLIM_INFINITY && old->rlim_max < stack))
+        return false;
+    struct rlimit rl = {stack, old->rlim_max};
+    return setrlimit(RLIMIT_STACK, &rl) == 0;
+}
+
 int cli_run(Options *o)
 {
-    /* Deep recursion needs a deep C stack: run on a thread sized for the
-     * depth limit (the memory is reserved, and used only if needed). */
+    /* Deep recursion needs a deep C stack: the main thread's where it fits,
+     * else a thread sized for the depth limit (the memory is reserved, and
+     * used only if needed). */
     int depth = o->lim.max_depth ? o->lim.max_depth : GFX_DEFAULT_DEPTH;
     size_t stack = ((size_t)64 << 20) + (size_t)depth * 16384;
+    struct rlimit old;
+    if (main_stack_fits(stack, &old)) {
+        int rc = run_job(o, stack);
+        setrlimit(RLIMIT_STACK, &old);
+        return rc;
+    }
     Job job = {o, stack, 0};
     pthread_attr_t attr;
     pthread_t th;

@@ -10,6 +10,7 @@
 #include "core/where.h"
 
 #include <limits.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -585,19 +586,35 @@ void interp_new_budget(Interp *I)
 #define GFX_SAMPLES_DIR ""
 #endif
 
+/* Where the program's own copy of the samples is depends only on where the
+ * program is: found once per process (a run sets its file policy more than
+ * once, and the search costs a dozen system calls). */
+static char samples_found[PATH_MAX];
+static bool samples_ok;
+static pthread_once_t samples_once = PTHREAD_ONCE_INIT;
+
+static void find_samples(void)
+{
+    char dir[PATH_MAX], *buf = samples_found;
+    size_t cap = sizeof samples_found;
+    if (rs_source_dir(dir, sizeof dir)) /* a build tree: the source tree's copy */
+        samples_ok = rs_find_under(dir, "examples/data", true, buf, cap);
+    else if (rs_exe_dir(dir, sizeof dir) && rs_find_under(dir, GFX_SAMPLES_REL, true, buf, cap))
+        samples_ok = true; /* beside the installed program, wherever the tree was copied */
+    else
+        samples_ok = GFX_SAMPLES_DIR[0] && rs_find_under(GFX_SAMPLES_DIR, ".", true, buf, cap);
+}
+
 bool interp_samples_dir(char *buf, size_t cap)
 {
     const char *env = getenv("GFX_SAMPLES");
-    char dir[PATH_MAX];
     if (env && env[0]) {
         int n = snprintf(buf, cap, "%s", env);
         return n > 0 && (size_t)n < cap;
     }
-    if (rs_source_dir(dir, sizeof dir)) /* a build tree: the source tree's copy */
-        return rs_find_under(dir, "examples/data", true, buf, cap);
-    if (rs_exe_dir(dir, sizeof dir) && rs_find_under(dir, GFX_SAMPLES_REL, true, buf, cap))
-        return true; /* beside the installed program, wherever the tree was copied */
-    return GFX_SAMPLES_DIR[0] && rs_find_under(GFX_SAMPLES_DIR, ".", true, buf, cap);
+    pthread_once(&samples_once, find_samples);
+    int n = samples_ok ? snprintf(buf, cap, "%s", samples_found) : -1;
+    return n > 0 && (size_t)n < cap;
 }
 
 int interp_set_files(Interp *I, const char *out_dir, const char *script_dir, bool sandbox)
