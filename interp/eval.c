@@ -711,10 +711,9 @@ __attribute__((noinline)) _Noreturn static void c_stack_full(Interp *I, const As
  * stack sooner than the depth limit. */
 static inline void stack_check(Interp *I, const Ast *call)
 {
-    /* used > room, either way the stack grows: here is outside
-     * [base - room, base + room] (one unsigned comparison) */
-    uintptr_t here = interp_stack_here(), room = I->stack_room;
-    if (here - (I->stack_base - room) > 2 * room && room)
+    uintptr_t here = interp_stack_here();
+    size_t used = here < I->stack_base ? I->stack_base - here : here - I->stack_base;
+    if (I->stack_room && used > I->stack_room)
         c_stack_full(I, call);
 }
 
