@@ -145,15 +145,15 @@ extern const BiConst bi_color_consts[];
 /* {====== Quick calls ======}
  * A builtin may have a quick form for its common case. The evaluator tries
  * it for a call with positional arguments only and no block: it gets the
- * evaluated arguments and either does the whole call, stores its result in
- * *out and returns true, or returns false having changed nothing, and the
- * call goes through bi_call. A quick form raises no error, runs no script
+ * evaluated arguments and either does the whole call and returns its
+ * value, or returns val_undef() (no builtin returns it) having changed
+ * nothing, and the call goes through bi_call. A quick form raises no error, runs no script
  * code, allocates nothing and has exactly the effects of the full call,
  * the work it counts included. It runs without the call record and without
  * bi_call's poll of the time limits, so it must be short and bounded (one
  * pixel, not a fill); limits are still reached through the work it counts
  * and the evaluator's steps. */
-typedef bool (*BiQuickFn)(Interp *I, const Value *args, int nargs, Value *out);
+typedef Value (*BiQuickFn)(Interp *I, const Value *args, int nargs);
 typedef struct BiQuick {
     BiFn fn;               /* the builtin's full form (its table row's fn) */
     BiQuickFn quick;

@@ -851,8 +851,8 @@ static Value h_call_quick(Interp *I, const Ast *n)
         /* evaluation leaves sp where it was, so the room reserved is still there */
         I->stack[I->sp++] = v;
     }
-    Value r;
-    if (!((const BiQuick *)n->ref)->quick(I, &I->stack[base], nargs, &r))
+    Value r = ((const BiQuick *)n->ref)->quick(I, &I->stack[base], nargs);
+    if (r.type == VAL_UNDEF)
         r = bi_call(I, n->a->ref, n, &I->stack[base], (const Ast **)n->items, nargs, NULL);
     I->sp = base;
     return r;
@@ -880,8 +880,8 @@ static Value h_call_quick_leaves(Interp *I, const Ast *n)
         args[i] = arg->run == (void (*)(void))h_const ? ((const BiConst *)arg->ref)->value
                                                       : operand(I, arg);
     }
-    Value r;
-    if (((const BiQuick *)n->ref)->quick(I, args, nargs, &r))
+    Value r = ((const BiQuick *)n->ref)->quick(I, args, nargs);
+    if (r.type != VAL_UNDEF)
         return r;
     size_t base = I->sp;
     interp_reserve(I, (size_t)nargs);

@@ -497,23 +497,22 @@ static Value bi_putpixel(Interp *I, BiArgs *a)
  * as they are, the colour given as a colour or left out, a document to draw
  * on, no 3D transform in effect, and a pixel that cannot reach a limit
  * (bi_putpixel's path raises the limit at the call). */
-static bool quick_putpixel(Interp *I, const Value *args, int nargs, Value *out)
+static Value quick_putpixel(Interp *I, const Value *args, int nargs)
 {
     const ImgDoc *d = I->doc;
     if (nargs < 2 || nargs > 3 || !d || I->gs.xf3_at || args[0].type != VAL_NUM || args[1].type != VAL_NUM ||
         (nargs == 3 && args[2].type != VAL_COLOR))
-        return false;
+        return val_undef();
     double x = args[0].as.num, y = args[1].as.num;
     if (!(x >= -1e9 && x <= 1e9 && y >= -1e9 && y <= 1e9) || x != (double)(int)x ||
         y != (double)(int)y)
-        return false;
+        return val_undef();
     if (d->ctx && (d->ctx->stopped || d->ctx->pending + 1 >= RS_TICK_QUANTUM))
-        return false;
+        return val_undef();
     BgiColor c = nargs == 3 ? bi_to_bgi(args[2].as.color) : I->gs.bgi.color;
     I->touched = true; /* as interp_doc does */
     bgi_putpixel(&I->rs, bgs_raw(I), I->doc, (int)x, (int)y, c);
-    *out = val_nil();
-    return true;
+    return val_nil();
 }
 
 static Value bi_getpixel(Interp *I, BiArgs *a)
