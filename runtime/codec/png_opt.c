@@ -34,6 +34,14 @@ static uint32_t pack(const uint8_t *p)
     return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
 }
 
+/* The four bytes of a pixel as one word (equal words, equal pixels). */
+static inline uint32_t pixel_word(const uint8_t *p)
+{
+    uint32_t w;
+    memcpy(&w, p, 4);
+    return w;
+}
+
 /* Smallest PNG gray depth that stores 8-bit value v exactly. */
 static int gray_depth_of(int v)
 {
@@ -70,7 +78,19 @@ static int stats_scan(RsCtx *ctx, Stats *s, const RsImage *im, bool *one_key)
         if (rs_tick(ctx, (uint64_t)im->w) != RS_OK)
             return RS_STOP;
         const uint8_t *p = rs_px(im, 0, y);
+        uint32_t last = 0;
+        int last_i = -1; /* a pixel equal to the one before changes nothing but its count */
         for (int x = 0; x < im->w; x++, p += 4) {
+            uint32_t c = pack(p);
+            if (last_i >= 0 && c == last) {
+                uint32_t word = pixel_word(p);
+                int x0 = x;
+                while (x + 1 < im->w && pixel_word(p + 4) == word)
+                    x++, p += 4;
+                s->count[last_i] += (uint32_t)(x - x0 + 1);
+                continue;
+            }
+            last_i = -1;
             if (p[3] != 255)
                 s->opaque = false;
             if (p[3] != 0 && p[3] != 255)
@@ -86,9 +106,11 @@ static int stats_scan(RsCtx *ctx, Stats *s, const RsImage *im, bool *one_key)
                 *one_key = false;
             }
             if (s->ncolors <= 256) {
-                int i = color_find(s, pack(p), true);
-                if (i >= 0)
+                int i = color_find(s, c, true);
+                if (i >= 0) {
                     s->count[i]++;
+                    last = c, last_i = i;
+                }
             }
         }
     }
@@ -164,31 +186,63 @@ static void raw_shape(Raw *r, const RsImage *im, int ctype, int depth)
     r->bpp = bits >= 8 ? bits / 8 : 1;
 }
 
-/* Store sample v (already scaled to depth bits) at pixel x of a packed row. */
-static void put_sample(uint8_t *row, int x, int depth, int v)
+/* Samples of `depth` bits packed from the most significant bit of each
+ * byte, as PNG rows hold them; the last byte's unused bits are 0. */
+typedef struct Bits {
+    uint8_t *o;
+    unsigned acc;
+    int n, depth;
+} Bits;
+
+static inline void bits_put(Bits *b, unsigned v)
 {
-    if (depth == 8) {
-        row[x] = (uint8_t)v;
-        return;
+    b->acc = b->acc << b->depth | v;
+    b->n += b->depth;
+    if (b->n == 8)
+        *b->o++ = (uint8_t)b->acc, b->acc = 0, b->n = 0;
+}
+
+/* n samples of value v: whole bytes of them at once. */
+static inline void bits_run(Bits *b, unsigned v, int n)
+{
+    for (; n > 0 && b->n; n--)
+        bits_put(b, v);
+    int per = 8 / b->depth, bytes = n / per;
+    if (bytes) {
+        memset(b->o, (int)(v * (255u / ((1u << b->depth) - 1))), (size_t)bytes);
+        b->o += bytes;
     }
-    int bit = x * depth;
-    row[bit / 8] |= (uint8_t)(v << (8 - depth - bit % 8));
+    for (n -= bytes * per; n > 0; n--)
+        bits_put(b, v);
+}
+
+static inline void bits_end(Bits *b)
+{
+    if (b->n)
+        *b->o = (uint8_t)(b->acc << (8 - b->n));
 }
 
 /* One row of pixels p (RGBA) in encoding r, into o. */
 static void pack_row(const Raw *r, Stats *s, const uint8_t *p, uint8_t *o)
 {
     int w = r->w;
-    if (r->depth < 8)
-        memset(o, 0, r->rowbytes);
+    Bits b = {o, 0, 0, r->depth};
     switch (r->ctype) {
-    case 3:
-        for (int x = 0; x < w; x++, p += 4)
-            put_sample(o, x, r->depth, r->inv[color_find(s, pack(p), false)]);
+    case 3: { /* a run of one colour is looked up once */
+        for (int x = 0, n; x < w; x += n, p += 4 * n) {
+            uint32_t c = pixel_word(p);
+            unsigned v = (unsigned)r->inv[color_find(s, pack(p), false)];
+            for (n = 1; x + n < w && pixel_word(p + 4 * n) == c; n++)
+                ;
+            bits_run(&b, v, n);
+        }
+        bits_end(&b);
         break;
+    }
     case 0:
         for (int x = 0; x < w; x++, p += 4)
-            put_sample(o, x, r->depth, p[0] / r->scale);
+            bits_put(&b, (unsigned)(p[0] / r->scale));
+        bits_end(&b);
         break;
     case 4:
         for (int x = 0; x < w; x++, p += 4, o += 2)
