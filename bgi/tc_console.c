@@ -162,8 +162,9 @@ static void shift_rows(ImgDoc *d, int from, int down)
     for (int k = 0; k < bot - top - ch; k++) {
         int dst = down ? bot - 1 - k : top + k, src = down ? dst - ch : dst + ch;
         memmove(rs_px(ly->img, x0, dst), rs_px(ly->img, x0, src), (size_t)nx * 4);
-        memmove(ly->index + (size_t)dst * d->w + x0, ly->index + (size_t)src * d->w + x0,
-                (size_t)nx);
+        if (ly->index) /* without a plane every pixel has the same index: nothing moves */
+            memmove(ly->index + (size_t)dst * d->w + x0, ly->index + (size_t)src * d->w + x0,
+                    (size_t)nx);
     }
     int open = down ? t + from : b;
     fill_cells(d, l, open, r, open, 0);

@@ -393,7 +393,9 @@ _Noreturn static void raise_stop(Interp *I)
     case RS_LIMIT_CPU:
         interp_limit(I, c->limit, NULL, "CPU time limit of %g second%s reached (raise it with "
                      "--max-cpu)", I->lim.max_cpu, I->lim.max_cpu == 1 ? "" : "s");
-    case RS_LIMIT_NONE:
+    case RS_LIMIT_NONE: /* stopped by the hook, or out of memory part way (a canvas) */
+        if (I->mem_refused && strstr(c->err, "out of memory"))
+            memory_limit(I);
         interp_raise(I, 70, NULL, "%s", c->err[0] ? c->err : "stopped");
     default: /* a limit the runtime words itself (output files, ...) */
         interp_limit(I, c->limit, NULL, "%s%s%s", I->cur_bi ? I->cur_bi->name : "",

@@ -81,8 +81,9 @@ static void put_px(RsCanvas *c, int x, int y, const uint8_t *rgba, uint8_t idx, 
     }
     if (op == RS_OP_COPY) {
         memcpy(rs_px(c->img, x, y), rgba, 4);
-        if (c->index)
-            c->index[(size_t)y * c->index_stride + x] = RS_NOINDEX;
+        uint8_t *ix = rs_canvas_index_put(c, RS_NOINDEX);
+        if (ix)
+            ix[(size_t)y * c->index_stride + x] = RS_NOINDEX;
         return;
     }
     RsPaint p;

@@ -41,6 +41,54 @@ void rs_canvas_init(RsCanvas *c, RsImage *img, uint8_t *index, size_t index_stri
     c->cx1 = img->w - 1;
     c->cy1 = img->h - 1;
     c->work = NULL;
+    c->index_home = NULL;
+    c->index_fill = RS_NOINDEX;
+}
+
+void rs_canvas_lazy_index(RsCanvas *c, uint8_t **home, uint8_t fill)
+{
+    c->index = *home;
+    c->index_stride = (size_t)c->img->w;
+    c->index_home = home;
+    c->index_fill = fill;
+}
+
+/* Make the plane: every pixel gets the fill. */
+static uint8_t *make_index(RsCanvas *c)
+{
+    size_t n = (size_t)c->img->w * (size_t)c->img->h;
+    uint8_t *p = c->work ? rs_malloc(c->work, n) : NULL;
+    if (!p) {
+        if (c->work)
+            rs_stop(c->work, RS_LIMIT_NONE, "out of memory");
+        c->index_home = NULL; /* drop indices rather than try again per pixel */
+        return NULL;
+    }
+    memset(p, c->index_fill, n);
+    *c->index_home = p;
+    c->index = p;
+    c->index_stride = (size_t)c->img->w;
+    return p;
+}
+
+uint8_t *rs_canvas_index_put(RsCanvas *c, uint8_t v)
+{
+    if (c->index || !c->index_home || v == c->index_fill)
+        return c->index;
+    return make_index(c);
+}
+
+uint8_t *rs_canvas_index_for(RsCanvas *c, const RsPaint *p)
+{
+    if (c->index || !c->index_home)
+        return c->index;
+    if (p->op == RS_OP_COPY || p->op == RS_OP_OVER)
+        return rs_canvas_index_put(c, p->op == RS_OP_COPY ? p->index : RS_NOINDEX);
+    /* NOT and the bit ops of a direct colour on pixels without an index
+     * leave none; any other combination may leave one */
+    if (p->index == RS_NOINDEX && c->index_fill == RS_NOINDEX)
+        return NULL;
+    return make_index(c);
 }
 
 /* Count n pixels about to be written; false when the run has stopped. */
@@ -163,7 +211,8 @@ void rs_plot(RsCanvas *c, int x, int y, const RsPaint *p)
 {
     if (x < c->cx0 || x > c->cx1 || y < c->cy0 || y > c->cy1 || !counted(c, 1))
         return;
-    uint8_t *di = c->index ? c->index + (size_t)y * c->index_stride + x : NULL;
+    uint8_t *ix = rs_canvas_index_for(c, p);
+    uint8_t *di = ix ? ix + (size_t)y * c->index_stride + x : NULL;
     write_px(c, rs_px(c->img, x, y), di, p);
 }
 
@@ -183,7 +232,8 @@ void rs_span(RsCanvas *c, int x0, int x1, int y, const RsPaint *p)
     if (!counted(c, (uint64_t)(x1 - x0 + 1)))
         return;
     uint8_t *d = rs_px(c->img, x0, y);
-    uint8_t *di = c->index ? c->index + (size_t)y * c->index_stride + x0 : NULL;
+    uint8_t *ix = rs_canvas_index_for(c, p);
+    uint8_t *di = ix ? ix + (size_t)y * c->index_stride + x0 : NULL;
     if (p->op == RS_OP_COPY) {
         /* the common case: a plain fill of the run */
         uint32_t v;
@@ -211,8 +261,9 @@ void rs_plot_cov(RsCanvas *c, int x, int y, const RsPaint *p, int coverage)
     uint8_t *d = rs_px(c->img, x, y);
     int a = p->rgba[3] * (coverage > 255 ? 255 : coverage);
     blend_over(d, p->rgba, (a + 127) / 255);
-    if (c->index)
-        c->index[(size_t)y * c->index_stride + x] = RS_NOINDEX;
+    uint8_t *ix = rs_canvas_index_put(c, RS_NOINDEX);
+    if (ix)
+        ix[(size_t)y * c->index_stride + x] = RS_NOINDEX;
 }
 
 int rs_read(const RsCanvas *c, int x, int y, uint8_t rgba[4], uint8_t *index)
@@ -220,18 +271,20 @@ int rs_read(const RsCanvas *c, int x, int y, uint8_t rgba[4], uint8_t *index)
     if (x < 0 || y < 0 || x >= c->img->w || y >= c->img->h)
         return 0;
     memcpy(rgba, rs_px(c->img, x, y), 4);
-    *index = c->index ? c->index[(size_t)y * c->index_stride + x] : RS_NOINDEX;
+    *index = c->index ? c->index[(size_t)y * c->index_stride + x] : c->index_fill;
     return 1;
 }
 
-void rs_recolor_index(RsImage *img, const uint8_t *index, size_t index_stride,
+void rs_recolor_index(RsImage *img, const uint8_t *index, size_t index_stride, uint8_t fill,
                       const RsPalette *pal, int i)
 {
+    if (!index && fill != i)
+        return;
     for (int y = 0; y < img->h; y++) {
-        const uint8_t *ir = index + (size_t)y * index_stride;
+        const uint8_t *ir = index ? index + (size_t)y * index_stride : NULL;
         uint8_t *d = rs_px(img, 0, y);
         for (int x = 0; x < img->w; x++)
-            if (ir[x] == i)
+            if (!ir || ir[x] == i)
                 memcpy(d + 4 * x, pal->rgb[i], 3);
     }
 }

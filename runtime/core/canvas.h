@@ -10,6 +10,12 @@
  * was drawn with it, as on VGA hardware; direct RGB colours, blended and
  * anti-aliased pixels record RS_NOINDEX.
  *
+ * The plane may be made on demand (rs_canvas_lazy_index): while it is NULL
+ * every pixel has the index `index_fill`, and the first write that would
+ * leave another index makes the plane (filled with index_fill) and stores it
+ * where the canvas was told to (a layer's field). Most pictures (a loaded
+ * photo, a plot in RGB colours) never need one.
+ *
  * Ownership: an RsCanvas borrows everything it points to; it is a plain
  * struct the caller fills (usually from an ImgDoc layer) and may live on the
  * stack.
@@ -53,6 +59,9 @@ typedef struct RsCanvas {
     int cx0, cy0, cx1, cy1;  /* clip rectangle, inclusive, in image pixels */
     RsCtx *work;             /* pixels written are counted here (rs_tick), or NULL; once
                                 it has stopped, writes are skipped */
+    uint8_t **index_home;    /* where a plane made on demand is stored (borrowed), or NULL:
+                                then none is made and a NULL index keeps no indices */
+    uint8_t index_fill;      /* the index of every pixel while index is NULL */
 } RsCanvas;
 
 /* The default BGI palette (EGA colours 0,1,2,3,4,5,20,7,56..63). */
@@ -67,6 +76,21 @@ void rs_ega_rgb(int ega, uint8_t rgb[3]);
  * counting no work. */
 void rs_canvas_init(RsCanvas *c, RsImage *img, uint8_t *index, size_t index_stride,
                     const RsPalette *pal);
+
+/* Let c make its index plane on demand (c->work must be set: the plane is
+ * allocated there): *home is the plane or NULL, and while it is NULL every
+ * pixel has index `fill` (RS_NOINDEX or 0..15). A plane made is w bytes a
+ * row and stored in *home (the owner frees it). If it cannot be allocated,
+ * c->work stops with "out of memory" (rs_stop) and writes are skipped. */
+void rs_canvas_lazy_index(RsCanvas *c, uint8_t **home, uint8_t fill);
+
+/* The plane through which a write of index v must go: c->index, made first
+ * if v differs from the fill; NULL when nothing needs writing (no plane is
+ * kept, or v is what every pixel already has). */
+uint8_t *rs_canvas_index_put(RsCanvas *c, uint8_t v);
+
+/* The same for a write with paint p (whatever its op leaves). */
+uint8_t *rs_canvas_index_for(RsCanvas *c, const RsPaint *p);
 
 /* Narrow the clip rectangle (inclusive); it is intersected with the image. */
 void rs_canvas_clip(RsCanvas *c, int x0, int y0, int x1, int y1);
@@ -93,8 +117,8 @@ void rs_plot_cov(RsCanvas *c, int x, int y, const RsPaint *p, int coverage);
 int rs_read(const RsCanvas *c, int x, int y, uint8_t rgba[4], uint8_t *index);
 
 /* After palette entry i changed: recolour every pixel of img whose index is
- * i (the index plane must be present). */
-void rs_recolor_index(RsImage *img, const uint8_t *index, size_t index_stride,
+ * i. index NULL means every pixel has index `fill`. */
+void rs_recolor_index(RsImage *img, const uint8_t *index, size_t index_stride, uint8_t fill,
                       const RsPalette *pal, int i);
 
 #endif

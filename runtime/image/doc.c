@@ -33,6 +33,7 @@ static ImgLayer *layer_alloc(RsCtx *ctx, const char *name)
         rs_free(ctx, l);
         return NULL;
     }
+    l->index_fill = RS_NOINDEX;
     l->opacity = 1.0f;
     l->blend = IMG_BLEND_NORMAL;
     l->visible = true;
@@ -41,20 +42,41 @@ static ImgLayer *layer_alloc(RsCtx *ctx, const char *name)
     return l;
 }
 
-/* A transparent pixel layer with an empty index plane. */
+/* A transparent pixel layer; no pixel has a palette index (so no plane yet). */
 static ImgLayer *layer_new(RsCtx *ctx, int w, int h, const char *name)
 {
     ImgLayer *l = layer_alloc(ctx, name);
     if (!l)
         return NULL;
     l->img = rs_image_new(ctx, w, h, NULL);
-    l->index = l->img ? rs_malloc(ctx, (size_t)w * (size_t)h) : NULL;
-    if (!l->index) {
+    if (!l->img) {
         layer_free(ctx, l);
         return NULL;
     }
-    memset(l->index, RS_NOINDEX, (size_t)w * (size_t)h);
     return l;
+}
+
+/* May some pixel of l carry a palette index? */
+static bool may_have_index(const ImgLayer *l)
+{
+    return l->img && (l->index || l->index_fill != RS_NOINDEX);
+}
+
+int img_layer_index(RsCtx *ctx, const ImgDoc *d, ImgLayer *l)
+{
+    if (l->index || !l->img)
+        return RS_OK;
+    size_t n = (size_t)d->w * (size_t)d->h;
+    if (!(l->index = rs_malloc(ctx, n)))
+        return RS_ERR;
+    memset(l->index, l->index_fill, n);
+    return RS_OK;
+}
+
+/* The plane of l made if some pixel has an index other than none. */
+static int index_if_needed(RsCtx *ctx, const ImgDoc *d, ImgLayer *l)
+{
+    return l->index_fill == RS_NOINDEX ? RS_OK : img_layer_index(ctx, d, l);
 }
 
 /* Put l at stack position at (0..nlayers), growing the array. */
@@ -95,11 +117,11 @@ static int check_index(RsCtx *ctx, const ImgDoc *d, int i, const char *what)
     return RS_OK;
 }
 
-/* Copy n bytes of p into a new block (NULL when n is 0). */
+/* Copy n bytes of p into a new block (NULL when n is 0 or p is NULL). */
 static int copy_blob(RsCtx *ctx, const void *p, size_t n, void **out)
 {
     *out = NULL;
-    if (n == 0)
+    if (n == 0 || !p)
         return RS_OK;
     *out = rs_malloc(ctx, n);
     if (!*out)
@@ -235,6 +257,8 @@ void img_doc_canvas(ImgDoc *d, RsCanvas *c)
     else
         rs_canvas_init(c, l->img, l->index, (size_t)d->w, &d->pal);
     c->work = d->ctx;
+    if (l->img)
+        rs_canvas_lazy_index(c, &l->index, l->index_fill);
 }
 
 void img_doc_set_palette_rgb(ImgDoc *d, int i, const uint8_t rgb[3])
@@ -243,16 +267,27 @@ void img_doc_set_palette_rgb(ImgDoc *d, int i, const uint8_t rgb[3])
     memcpy(d->pal.rgb[i], rgb, 3);
     for (int k = 0; k < d->nlayers; k++)
         if (d->layers[k]->img)
-            rs_recolor_index(d->layers[k]->img, d->layers[k]->index, (size_t)d->w, &d->pal, i);
+            rs_recolor_index(d->layers[k]->img, d->layers[k]->index, (size_t)d->w,
+                             d->layers[k]->index_fill, &d->pal, i);
 }
 
 void img_layer_fill(ImgDoc *d, ImgLayer *l, const RsPaint *p)
 {
+    if (l->img && p->op == RS_OP_COPY) { /* every pixel the same: no plane needed */
+        rs_image_fill(l->img, p->rgba);
+        rs_free(d->ctx, l->index);
+        l->index = NULL;
+        l->index_fill = p->index;
+        return;
+    }
     RsCanvas c;
-    if (l->img)
+    if (l->img) {
         rs_canvas_init(&c, l->img, l->index, (size_t)d->w, &d->pal);
-    else
+        c.work = d->ctx; /* the plane may have to be made */
+        rs_canvas_lazy_index(&c, &l->index, l->index_fill);
+    } else {
         img_doc_mask_canvas(d, l, &c);
+    }
     for (int y = 0; y < d->h; y++)
         rs_span(&c, 0, d->w - 1, y, p);
 }
@@ -472,12 +507,14 @@ int img_layer_apply_mask(RsCtx *ctx, ImgDoc *d, ImgLayer *l)
         return rs_fail(ctx, "apply mask: '%s' is an adjustment layer", l->name);
     if (!l->mask)
         return RS_OK;
+    if (index_if_needed(ctx, d, l) != RS_OK)
+        return RS_ERR;
     for (int y = 0; y < d->h; y++) {
-        uint8_t *p = rs_px(l->img, 0, y), *ix = l->index + (size_t)y * (size_t)d->w;
+        uint8_t *p = rs_px(l->img, 0, y), *ix = l->index ? l->index + (size_t)y * (size_t)d->w : NULL;
         const uint8_t *m = rs_px(l->mask, 0, y);
         for (int x = 0; x < d->w; x++, p += 4, m += 4) {
             int a = (p[3] * m[0] + 127) / 255;
-            if (a != p[3])
+            if (a != p[3] && ix)
                 ix[x] = RS_NOINDEX;
             p[3] = (uint8_t)a;
         }
@@ -523,14 +560,16 @@ static int clamp_move(int v, int side)
 
 int img_layer_translate(RsCtx *ctx, ImgDoc *d, ImgLayer *l, int dx, int dy)
 {
-    (void)ctx;
     dx = clamp_move(dx, d->w);
     dy = clamp_move(dy, d->h);
     if (l->img) {
         static const uint8_t clear[4] = {0, 0, 0, 0};
         const uint8_t none = RS_NOINDEX;
+        if ((dx || dy) && index_if_needed(ctx, d, l) != RS_OK)
+            return RS_ERR;
         shift_plane(l->img->px, d->w, d->h, l->img->stride, 4, dx, dy, clear);
-        shift_plane(l->index, d->w, d->h, (size_t)d->w, 1, dx, dy, &none);
+        if (l->index)
+            shift_plane(l->index, d->w, d->h, (size_t)d->w, 1, dx, dy, &none);
     }
     if (l->mask && (l->mask_linked || !l->img))
         shift_mask(d, l, dx, dy);
@@ -1012,6 +1051,10 @@ int img_doc_merge_down(RsCtx *ctx, ImgDoc *d, int i)
     if (check_merge(ctx, d, i) != RS_OK)
         return RS_ERR;
     ImgLayer *up = d->layers[i], *lo = d->layers[i - 1];
+    /* indices are tracked if either layer may have some */
+    if ((may_have_index(up) || may_have_index(lo)) &&
+        (img_layer_index(ctx, d, up) != RS_OK || img_layer_index(ctx, d, lo) != RS_OK))
+        return RS_ERR;
     /* work on copies so that a failure leaves the document as it was */
     RsImage *img = rs_image_clone(ctx, lo->img);
     void *idx = NULL;
@@ -1040,9 +1083,17 @@ int img_doc_merge_down(RsCtx *ctx, ImgDoc *d, int i)
 
 int img_doc_flatten(RsCtx *ctx, ImgDoc *d)
 {
+    bool track = false; /* indices are tracked if some layer may have them */
+    for (int k = 0; k < d->nlayers; k++)
+        track = track || (d->layers[k]->visible && may_have_index(d->layers[k]));
+    for (int k = 0; track && k < d->nlayers; k++)
+        if (img_layer_index(ctx, d, d->layers[k]) != RS_OK)
+            return RS_ERR;
     ImgLayer *flat = layer_new(ctx, d->w, d->h, "background");
-    if (!flat)
+    if (!flat || (track && img_layer_index(ctx, d, flat) != RS_OK)) {
+        layer_free(ctx, flat);
         return RS_ERR;
+    }
     Comp c;
     int rc = comp_begin(&c, ctx, d, flat->img, flat->index);
     if (rc == RS_OK)
@@ -1088,7 +1139,10 @@ int img_doc_set_mode(RsCtx *ctx, ImgDoc *d, const CsMode *m)
         int rc = cs_apply_mode(ctx, l->img, &gray);
         if (rc != RS_OK)
             return rc;
-        drop_stale_indices(d, l);
+        if (index_if_needed(ctx, d, l) != RS_OK)
+            return RS_ERR;
+        if (l->index)
+            drop_stale_indices(d, l);
     }
     d->mode = *m;
     return RS_OK;

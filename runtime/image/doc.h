@@ -89,7 +89,10 @@ typedef struct ImgLayer {
     char *name;        /* owned, unique within the document */
     RsImage *img;      /* owned RGBA pixels, document-sized; NULL for adjustment layers */
     uint8_t *index;    /* owned palette-index plane (w bytes per row), RS_NOINDEX = none;
-                          NULL for adjustment layers */
+                          made on demand: NULL while every pixel has index_fill (always
+                          NULL for adjustment layers) */
+    uint8_t index_fill;/* the index of every pixel while index is NULL (RS_NOINDEX after
+                          a transparent start or a photo, 0 after a fill with BGI colour 0) */
     RsImage *mask;     /* owned grey mask (R channel = visibility), or NULL; adjustment
                           layers always have one */
     float opacity;     /* 0..1 (values outside are clamped when compositing, NaN is 0) */
@@ -154,6 +157,11 @@ int img_doc_set_current(RsCtx *ctx, ImgDoc *d, int i);
 /* A canvas that draws into the current layer, clipped to the document. For
  * an adjustment layer it draws into the layer's mask (as Photoshop does). */
 void img_doc_canvas(ImgDoc *d, RsCanvas *c);
+
+/* Make layer l's index plane if it has none yet (every pixel gets
+ * l->index_fill), for code that reads or writes the plane directly. RS_OK
+ * (also for an adjustment layer, which has none) or RS_ERR. */
+int img_layer_index(RsCtx *ctx, const ImgDoc *d, ImgLayer *l);
 
 /* Palette entry i now shows rgb: update the palette and recolour every
  * pixel in every layer drawn with index i. */

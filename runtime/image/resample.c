@@ -530,7 +530,8 @@ static void draw_part(RsCanvas *dst, const RsImage *part, int sx, int sy, int w,
     for (int y = 0; y < h; y++) {
         const uint8_t *p = rs_px(part, sx, sy + y);
         uint8_t *d = rs_px(dst->img, x0, y0 + y);
-        uint8_t *di = dst->index ? dst->index + (size_t)(y0 + y) * dst->index_stride + x0 : NULL;
+        uint8_t *ix = rs_canvas_index_put(dst, RS_NOINDEX);
+        uint8_t *di = ix ? ix + (size_t)(y0 + y) * dst->index_stride + x0 : NULL;
         for (int x = 0; x < w;) {
             int run = x;
             while (run < w && p[4 * run + 3] == 255)

@@ -94,8 +94,9 @@ static void walk_copy(RsCanvas *c, const Walk *w, long long ia, long long ib, co
     uint32_t v;
     memcpy(&v, p->rgba, 4);
     long long two_da = 2 * w->da, two_db = 2 * w->db, n = ib - ia + 1;
-    if (c->index) {
-        uint8_t *ip = c->index + (size_t)y * c->index_stride + x, idx = p->index;
+    uint8_t *ix = rs_canvas_index_put(c, p->index);
+    if (ix) {
+        uint8_t *ip = ix + (size_t)y * c->index_stride + x, idx = p->index;
         for (; n > 0; n--, px += sa, ip += ia_) {
             memcpy(px, &v, 4);
             *ip = idx;

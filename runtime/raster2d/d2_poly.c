@@ -85,8 +85,9 @@ static void span_copy(RsCanvas *c, int x0, int x1, int y, const RsPaint *p)
     uint32_t v;
     memcpy(&v, p->rgba, 4);
     store_px(rs_px(c->img, x0, y), n, v);
-    if (c->index)
-        store_index(c->index + (size_t)y * c->index_stride + x0, n, p->index);
+    uint8_t *ix = rs_canvas_index_put(c, p->index);
+    if (ix)
+        store_index(ix + (size_t)y * c->index_stride + x0, n, p->index);
 }
 
 /* Write a clipped run with one paint. */

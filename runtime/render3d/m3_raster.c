@@ -60,7 +60,8 @@ void m3_span(M3R *r, const M3Poly *p, int y, int x0, int x1, bool ztest)
     if (x0 >= x1)
         return;
     uint8_t *px = rs_px(r->cv->img, 0, y);
-    uint8_t *ix = r->cv->index ? r->cv->index + (size_t)y * r->cv->index_stride : NULL;
+    uint8_t *ip = rs_canvas_index_put(r->cv, p->paint.index);
+    uint8_t *ix = ip ? ip + (size_t)y * r->cv->index_stride : NULL;
     float *zb = r->depth + (size_t)y * r->dstride;
     r->st->spans++;
     if (ztest)
@@ -182,8 +183,9 @@ static void line_pixel(M3R *r, const M3Poly *p, int x, int y, double z, double b
     if (!ztest)
         *zb = (float)z;
     memcpy(rs_px(r->cv->img, x, y), p->edge.rgba, 4);
-    if (r->cv->index)
-        r->cv->index[(size_t)y * r->cv->index_stride + x] = p->edge.index;
+    uint8_t *ix = rs_canvas_index_put(r->cv, p->edge.index);
+    if (ix)
+        ix[(size_t)y * r->cv->index_stride + x] = p->edge.index;
     r->st->pixels_written++;
 }
 

@@ -745,6 +745,7 @@ static void test_bad_input(void)
     /* out of memory: a clear error, the fills report grNoFloodMem/grNoScanMem */
     for (int n = 0; n < 6; n++) {
         t_open(&t, 64, 4000);
+        CHECK_INT(img_layer_index(&t.ctx, t.d, t.d->layers[0]), RS_OK); /* not the fills' */
         t.ctx.alloc = failing_alloc;
         alloc_budget = n;
         int r = bgi_floodfill(&t.ctx, &t.st, t.d, 5, 5, bgi_color_index(BGI_WHITE));

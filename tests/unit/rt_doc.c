@@ -33,10 +33,13 @@ static bool is_rgba(const uint8_t *p, int r, int g, int b, int a)
 static void rect(ImgDoc *d, ImgLayer *l, int x0, int y0, int x1, int y1, const uint8_t rgba[4])
 {
     RsCanvas c;
-    if (l->img)
+    if (l->img) {
         rs_canvas_init(&c, l->img, l->index, (size_t)d->w, &d->pal);
-    else
+        c.work = d->ctx;
+        rs_canvas_lazy_index(&c, &l->index, l->index_fill);
+    } else {
         img_doc_mask_canvas(d, l, &c);
+    }
     RsPaint p = rs_paint_rgba(rgba, RS_OP_COPY);
     p.op = RS_OP_COPY;
     for (int y = y0; y <= y1; y++)
@@ -223,6 +226,8 @@ static void pal_rect(ImgDoc *d, ImgLayer *l, int x0, int y0, int x1, int y1, int
 {
     RsCanvas c;
     rs_canvas_init(&c, l->img, l->index, (size_t)d->w, &d->pal);
+    c.work = d->ctx; /* the plane is made on the first palette pixel */
+    rs_canvas_lazy_index(&c, &l->index, l->index_fill);
     RsPaint p = rs_paint_index(&d->pal, index, RS_OP_COPY);
     for (int y = y0; y <= y1; y++)
         rs_span(&c, x0, x1, y, &p);
@@ -770,6 +775,65 @@ static void test_stop(void)
     img_doc_free(&ctx, d);
 }
 
+/* Index planes are made on demand: a fresh document keeps none (every
+ * pixel is entry 0), nor does a new layer (none) or a direct colour on it;
+ * the first palette pixel makes one with what every pixel had. A plane
+ * that cannot be made stops the context with "out of memory". */
+static void test_lazy_index(RsCtx *ctx)
+{
+    ImgDoc *d = img_doc_new(ctx, 5, 3);
+    ImgLayer *bg = d->layers[0];
+    CHECK(bg->index == NULL && bg->index_fill == 0);
+    RsCanvas c;
+    img_doc_canvas(d, &c);
+    uint8_t rgba[4], ix;
+    CHECK(rs_read(&c, 4, 2, rgba, &ix) && ix == 0);
+    const uint8_t green[3] = {0, 255, 0};
+    img_doc_set_palette_rgb(d, 0, green); /* recolours the whole untouched layer */
+    CHECK_PX(px(bg->img, 4, 2), 0, 255, 0, 255);
+    RsPaint black = rs_paint_index(&d->pal, 0, RS_OP_COPY);
+    rs_plot(&c, 1, 1, &black); /* the same index as every pixel: still no plane */
+    CHECK(bg->index == NULL);
+    RsPaint red = rs_paint_index(&d->pal, 4, RS_OP_COPY);
+    rs_plot(&c, 2, 1, &red);
+    CHECK(bg->index != NULL && c.index == bg->index);
+    CHECK_INT(bg->index[1 * 5 + 2], 4);
+    CHECK_INT(bg->index[0], 0);
+
+    ImgLayer *top = img_doc_add_layer(ctx, d, "top");
+    img_doc_canvas(d, &c);
+    const uint8_t blue[4] = {0, 0, 255, 255};
+    RsPaint direct = rs_paint_rgba(blue, RS_OP_COPY);
+    rs_span(&c, 0, 4, 0, &direct);
+    CHECK(top->index == NULL && top->index_fill == RS_NOINDEX);
+    RsPaint xor_red = rs_paint_index(&d->pal, 4, RS_OP_XOR); /* on RGB pixels: RGB xor */
+    rs_plot(&c, 0, 0, &xor_red);
+    CHECK(top->index != NULL);
+    CHECK_INT(top->index[0], RS_NOINDEX);
+    CHECK_PX(px(top->img, 0, 0), 0xAA, 0, 255, 255);
+
+    /* a fill with a palette colour drops the plane again */
+    img_layer_fill(d, top, &red);
+    CHECK(top->index == NULL && top->index_fill == 4);
+    CHECK_INT(img_layer_index(ctx, d, top), RS_OK);
+    CHECK(top->index && top->index[14] == 4);
+    img_doc_free(ctx, d);
+
+    RsCtx fc;
+    rs_ctx_init(&fc);
+    d = img_doc_new(&fc, 5, 3);
+    fc.alloc = failing_alloc;
+    alloc_budget = 0;
+    img_doc_canvas(d, &c);
+    rs_plot(&c, 2, 1, &red);
+    CHECK(fc.stopped && d->layers[0]->index == NULL);
+    CHECK_STR(fc.err, "out of memory");
+    rs_plot(&c, 3, 1, &red); /* skipped once stopped */
+    CHECK_PX(px(d->layers[0]->img, 3, 1), 0, 0, 0, 255);
+    alloc_budget = 1 << 30;
+    img_doc_free(&fc, d);
+}
+
 int main(void)
 {
     RsCtx ctx;
@@ -785,5 +849,6 @@ int main(void)
     test_modes(&ctx);
     test_oom();
     test_stop();
+    test_lazy_index(&ctx);
     return check_done("rt_doc");
 }

@@ -345,10 +345,12 @@ static uint64_t image_hash(const RsImage *im)
 
 /* Pixels that an operation changed lose their palette index, so that
  * setpalette does not paint them back. */
-static void drop_changed_index(const ImgDoc *d, ImgLayer *l, const RsImage *before)
+static void drop_changed_index(Interp *I, const ImgDoc *d, ImgLayer *l, const RsImage *before)
 {
-    if (!l->index)
+    if (!l->index && l->index_fill == RS_NOINDEX)
         return;
+    if (img_layer_index(&I->rs, d, l) != RS_OK)
+        interp_rs_fail(I, RS_ERR);
     for (int y = 0; y < d->h; y++) {
         const uint8_t *p = rs_px(l->img, 0, y), *q = rs_px(before, 0, y);
         uint8_t *ix = l->index + (size_t)y * (size_t)d->w;
@@ -391,7 +393,9 @@ static bool fade_possible(const Interp *I)
 static bool has_index(const ImgDoc *d, const ImgLayer *l)
 {
     size_t n = (size_t)d->w * (size_t)d->h;
-    for (size_t i = 0; l->index && i < n; i++)
+    if (!l->index)
+        return l->index_fill != RS_NOINDEX;
+    for (size_t i = 0; i < n; i++)
         if (l->index[i] != RS_NOINDEX)
             return true;
     return false;
@@ -417,7 +421,7 @@ static void run_layer(Interp *I, ImgOpFn op, const void *ud, bool boxed)
     }
     int rc = run_op(&I->rs, l->img, sel, op, ud, boxed);
     if (st->fade_before)
-        drop_changed_index(d, l, st->fade_before);
+        drop_changed_index(I, d, l, st->fade_before);
     if (rc != RS_OK || !fade) {
         fade_clear(I, st);
         if (rc != RS_OK)
@@ -893,6 +897,8 @@ Value bi_img_copy(Interp *I, BiArgs *a)
         return val_nil();
     ImgDoc *d = I->doc;
     const RsImage *sel = I->img->sel;
+    if (img_layer_index(&I->rs, d, dst) != RS_OK || img_layer_index(&I->rs, d, src) != RS_OK)
+        interp_rs_fail(I, RS_ERR);
     RsImage *before = sel ? rs_image_clone(&I->rs, dst->img) : NULL;
     if (sel && !before)
         interp_rs_fail(I, RS_ERR);

@@ -340,7 +340,11 @@ static void doc_reframe(Interp *I, int w, int h, int ox, int oy, const uint8_t *
     planes_init(I, &p, d);
     bool ok = true;
     for (int i = 0; i < d->nlayers && ok; i++) {
-        const ImgLayer *l = d->layers[i];
+        ImgLayer *l = d->layers[i];
+        if (l->img && img_layer_index(&I->rs, d, l) != RS_OK) {
+            ok = false;
+            break;
+        }
         if (l->img) {
             p.img[i] = reframe_image(I, l->img, w, h, ox, oy, i == 0 ? fill : NULL);
             p.index[i] = reframe_index(I, l->index, d->w, d->h, w, h, ox, oy,
