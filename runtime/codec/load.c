@@ -1,6 +1,8 @@
 /* load: PNG, GIF and JPEG input with header-checked limits. */
 #include "load.h"
 
+#include "core/confine.h"
+
 #include <errno.h>
 #include <gif_lib.h>
 #include <math.h>
@@ -10,6 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <jerror.h>
 #include <jpeglib.h>
@@ -154,26 +157,54 @@ static uint8_t *read_file(RsCtx *ctx, const char *path, const Lim *l, size_t *n)
 /* libpng's view of the input, plus the reason of a failure. */
 typedef struct PngSrc {
     RsCtx *ctx;
-    const uint8_t *p;
-    size_t n, pos;
+    const uint8_t *p;  /* the bytes in memory: all of them, or the file's buffer */
+    size_t n, pos;     /* bytes at p, of which pos are used */
+    int fd;            /* the file p is refilled from, or -1 (all in memory) */
+    uint8_t *buf;      /* the file's buffer (PL_BUF bytes), owned by the caller */
+    size_t left;       /* file bytes not read yet (of the size it had when opened) */
     char reason[200];  /* set by us (own=1) or copied from libpng's message */
     int own;           /* reason already final */
 } PngSrc;
 
+#define PL_BUF ((size_t)64 << 10) /* bytes of a file read at a time */
+
 static void pl_fail_own(png_structp png, PngSrc *s, const char *reason);
+
+/* The next bytes of a file into the buffer; fails when the file ends before
+ * its size (it changed while being read). */
+static void pl_refill(png_structp png, PngSrc *s)
+{
+    size_t want = s->left < PL_BUF ? s->left : PL_BUF;
+    ssize_t r;
+    do
+        r = read(s->fd, s->buf, want);
+    while (r < 0 && errno == EINTR);
+    if (r <= 0)
+        pl_fail_own(png, s, r < 0 ? strerror(errno) : "the file changed while being read");
+    s->p = s->buf;
+    s->n = (size_t)r;
+    s->pos = 0;
+    s->left -= (size_t)r;
+}
 
 /* libpng's reads; the bytes read count as work, so that a file of many
  * chunks is stopped by a limit while its chunks are parsed. */
 static void pl_read_cb(png_structp png, png_bytep out, size_t len)
 {
     PngSrc *s = png_get_io_ptr(png);
-    if (len > s->n - s->pos) {
+    if (len > s->n - s->pos + (s->fd >= 0 ? s->left : 0)) {
         snprintf(s->reason, sizeof s->reason, "truncated PNG file");
         s->own = 1;
         png_error(png, "truncated");
     }
-    memcpy(out, s->p + s->pos, len);
-    s->pos += len;
+    for (size_t got = 0; got < len;) {
+        if (s->pos == s->n)
+            pl_refill(png, s);
+        size_t k = s->n - s->pos < len - got ? s->n - s->pos : len - got;
+        memcpy(out + got, s->p + s->pos, k);
+        s->pos += k;
+        got += k;
+    }
     if (rs_tick(s->ctx, len) != RS_OK)
         pl_fail_own(png, s, "stopped");
 }
@@ -376,7 +407,7 @@ static RsImage *pl_load(RsCtx *ctx, const uint8_t *p, size_t n, const char *name
 {
     if (pl_precheck(ctx, name, p, n, l) != RS_OK)
         return NULL;
-    PngSrc s = {ctx, p, n, 0, "", 0};
+    PngSrc s = {ctx, p, n, 0, -1, NULL, 0, "", 0};
     return pl_decode(ctx, &s, name, l);
 }
 
@@ -1020,6 +1051,90 @@ RsImage *img_load_frame_file(RsCtx *ctx, const char *path, int k, int *delay_cs,
         return NULL;
     RsImage *im = load_any(ctx, buf, n, path, k, delay_cs, opts);
     rs_free(ctx, buf);
+    return im;
+}
+
+/* The rest of a file whose first n bytes are in head: all of it in one
+ * buffer (size bytes) for the decoders that take memory. */
+static uint8_t *read_rest(RsCtx *ctx, int fd, const char *path, const uint8_t *head, size_t n,
+                          size_t size)
+{
+    uint8_t *all = rs_malloc(ctx, size ? size : 1);
+    if (!all) {
+        lfail(ctx, path, "out of memory");
+        return NULL;
+    }
+    memcpy(all, head, n);
+    while (n < size) {
+        ssize_t r = read(fd, all + n, size - n);
+        if (r < 0 && errno == EINTR)
+            continue;
+        if (r <= 0) {
+            lfail(ctx, path, "%s", r < 0 ? strerror(errno) : "the file changed while being read");
+            rs_free(ctx, all);
+            return NULL;
+        }
+        n += (size_t)r;
+    }
+    return all;
+}
+
+/* The opened file: a PNG streamed from buf (its first n bytes read), the
+ * others whole. */
+static RsImage *load_opened(RsCtx *ctx, int fd, const char *path, uint8_t *buf, size_t n,
+                            size_t size, int k, int *delay_cs, const ImgLoadOpts *opts)
+{
+    Lim l;
+    lim_from(opts, &l);
+    if (k == 0 && img_detect(buf, n) == IMG_FORMAT_PNG) {
+        if (delay_cs)
+            *delay_cs = 0;
+        if (pl_precheck(ctx, path, buf, n, &l) != RS_OK)
+            return NULL;
+        PngSrc s = {ctx, buf, n, 0, fd, buf, size - n, "", 0};
+        return pl_decode(ctx, &s, path, &l);
+    }
+    uint8_t *all = read_rest(ctx, fd, path, buf, n, size);
+    RsImage *im = all ? load_any(ctx, all, size, path, k, delay_cs, opts) : NULL;
+    rs_free(ctx, all);
+    return im;
+}
+
+RsImage *img_load_path(RsCtx *ctx, const char *path, int k, int *delay_cs,
+                       const ImgLoadOpts *opts)
+{
+    Lim l;
+    lim_from(opts, &l);
+    int fd = rs_open_read(ctx, path, "load", NULL);
+    if (fd < 0)
+        return NULL;
+    struct stat st;
+    uint8_t *buf = NULL;
+    RsImage *im = NULL;
+    if (fstat(fd, &st) != 0) {
+        lfail(ctx, path, "%s", strerror(errno));
+    } else if ((uintmax_t)st.st_size > l.file) {
+        char t[40];
+        size_text(t, sizeof t, l.file);
+        lfail(ctx, path, "file is %jd bytes, larger than the limit of %s", (intmax_t)st.st_size,
+              t);
+    } else if (!(buf = rs_malloc(ctx, PL_BUF))) {
+        lfail(ctx, path, "out of memory");
+    } else {
+        size_t size = (size_t)st.st_size, want = size < PL_BUF ? size : PL_BUF, n = 0;
+        ssize_t r = 1;
+        while (n < want && (r = read(fd, buf + n, want - n)) != 0)
+            if (r > 0)
+                n += (size_t)r;
+            else if (errno != EINTR)
+                break;
+        if (n < want)
+            lfail(ctx, path, "%s", r < 0 ? strerror(errno) : "the file changed while being read");
+        else
+            im = load_opened(ctx, fd, path, buf, n, size, k, delay_cs, opts);
+    }
+    rs_free(ctx, buf);
+    close(fd);
     return im;
 }
 

@@ -99,6 +99,15 @@ RsImage *img_load_frame_file(RsCtx *ctx, const char *path, int k, int *delay_cs,
 RsImage *img_load_frame_mem(RsCtx *ctx, const void *data, size_t n, const char *name, int k,
                             int *delay_cs, const ImgLoadOpts *opts);
 
+/* Frame k of a file opened through the context's file policy (confine.h;
+ * its errors read "cannot load 'path': ..."), path as the script gave it.
+ * A PNG is decoded as it is read, so the compressed file is never whole in
+ * memory (64 KiB of it at a time); a GIF or JPEG is read whole first. The
+ * errors and limits are img_load_frame_mem's ("the file changed while being
+ * read" when it shrinks under the reader). */
+RsImage *img_load_path(RsCtx *ctx, const char *path, int k, int *delay_cs,
+                       const ImgLoadOpts *opts);
+
 /* Every frame (PNG/JPEG give one frame with delay 0 and loop -1). The summed
  * size is checked against opts->max_total before each frame is kept. */
 ImgAnim *img_load_anim_file(RsCtx *ctx, const char *path, const ImgLoadOpts *opts);

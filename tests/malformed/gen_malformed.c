@@ -512,6 +512,29 @@ static void big_png(const char *name, uint32_t w, uint32_t h)
     free(b.p);
 }
 
+/* A w x h RGB PNG of noise (so it stays far larger than the loader's 64 KiB
+ * reads): cut after `cut` bytes (0 = whole), or with its IDAT's CRC wrong. */
+static void big_png_noise(const char *name, uint32_t w, uint32_t h, size_t cut,
+                          uint32_t crc_xor)
+{
+    size_t n = ((size_t)w * 3 + 1) * h;
+    uint8_t *raw = malloc(n);
+    if (!raw)
+        exit(1);
+    uint32_t s = 12345;
+    for (size_t i = 0; i < n; i++) {
+        s = s * 1103515245u + 12345u;
+        raw[i] = i % ((size_t)w * 3 + 1) == 0 ? 0 : (uint8_t)(s >> 24);
+    }
+    Buf b = {0};
+    png_ihdr(&b, w, h, 8, 2);
+    png_idat(&b, raw, n, crc_xor);
+    png_iend(&b);
+    save(name, b.p, cut && cut < b.n ? cut : b.n);
+    free(raw);
+    free(b.p);
+}
+
 static int gif_write_cb(GifFileType *g, const GifByteType *d, int n)
 {
     put(g->UserData, d, (size_t)n);
@@ -568,6 +591,8 @@ static void big(void)
     big_jpeg("big_jpeg_2000_scans.jpg", 64, 64, 0, 2000);
     big_jpeg("big_jpeg_slow_scans.jpg", 4096, 4096, 5, 499);
     big_png("big_png_8192.png", 8192, 8192);
+    big_png_noise("big_png_cut.png", 300, 300, 150000, 0);
+    big_png_noise("big_png_crc.png", 300, 300, 0, 1);
     big_gif("big_gif_frames.gif", 2048, 2048, 300);
     big_obj("big_obj_faces.obj", 4000001);
 }

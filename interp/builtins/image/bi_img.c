@@ -488,13 +488,9 @@ static Value bi_load(Interp *I, BiArgs *a)
     int frame = a->given[1] ? bi_int(I, a, 1) : 0;
     if (frame < 0)
         bi_arg_error(I, a, 1, "frame must not be negative, got %d", frame);
-    size_t n;
-    unsigned char *data = bi_read_arg(I, a, 0, IMG_LOAD_MAX_FILE, "load", &n);
-    const char *path = bi_str(a, 0);
+    const char *path = bi_path_arg(I, a, 0, "load");
     ImgLoadOpts o = load_opts(I);
-    RsImage *im = frame ? img_load_frame_mem(&I->rs, data, n, path, frame, NULL, &o)
-                        : img_load_mem(&I->rs, data, n, path, &o);
-    rs_free(&I->rs, data);
+    RsImage *im = img_load_path(&I->rs, path, frame, NULL, &o); /* a PNG is streamed */
     if (!im)
         bi_io_fail(I, a->call);
     return img_value(I, im);
