@@ -555,7 +555,7 @@ static int implicit_save(Interp *I, const Options *o, const char *name)
  * nothing). */
 static void error_picture(Interp *I, const Options *o, const char *name)
 {
-    if (!drew(I) || !I->doc || o->sandbox || o->frame >= 0 || I->err.limit != RS_LIMIT_NONE)
+    if (!drew(I) || !interp_doc_peek(I) || o->sandbox || o->frame >= 0 || I->err.limit != RS_LIMIT_NONE)
         return;
     char stem[256], file[300], full[4400], err[300];
     stem_of(name, stem, sizeof stem);

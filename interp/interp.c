@@ -647,6 +647,13 @@ ImgDoc *interp_doc(Interp *I)
     return I->doc;
 }
 
+ImgDoc *interp_doc_peek(Interp *I)
+{
+    if (!I->doc && I->canvas_made)
+        I->doc = img_doc_new(&I->rs, I->doc_w, I->doc_h);
+    return I->doc;
+}
+
 void interp_canvas(Interp *I, RsCanvas *c)
 {
     img_doc_canvas(interp_doc(I), c);

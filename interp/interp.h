@@ -188,7 +188,8 @@ struct Interp {
     bool sandbox;          /* confine reads and writes to their folders (graders) */
     RsFiles *files;        /* where files are read and written (I->rs.files) */
     bool touched;          /* the canvas was created or drawn on */
-    bool canvas_made;      /* canvas() was called */
+    bool canvas_made;      /* canvas() was called (its document is made on first use: while
+                              nothing used it, doc is NULL) */
     bool saved;            /* save() wrote the canvas at least once */
     int nsaved;            /* files written */
     uint64_t rng[2];       /* random() state */
@@ -359,6 +360,12 @@ void interp_reset_state(Interp *I);
 
 /* The document, created at the current canvas size on first use. */
 ImgDoc *interp_doc(Interp *I);
+
+/* The document if the script has one, for code outside builtins (the
+ * picture at the end, previews): one that canvas() asked for and nothing
+ * has used yet is made now, without raising. NULL when there is none (or no
+ * memory for it). */
+ImgDoc *interp_doc_peek(Interp *I);
 
 /* A canvas on the current layer. */
 void interp_canvas(Interp *I, RsCanvas *c);

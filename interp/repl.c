@@ -264,7 +264,7 @@ static void cmd_save(Repl *R, const char *file)
         printf("usage: :save FILE.png (or FILE.gif for the frames)\n");
         return;
     }
-    if (!I->doc) {
+    if (!interp_doc_peek(I)) {
         printf("nothing to save: nothing has been drawn yet\n");
         return;
     }

@@ -157,7 +157,7 @@ bool view_collect(View *v, Interp *I, const ViewMark *mark, ViewPic *pic)
 {
     memset(pic, 0, sizeof *pic);
     int start = first_new_frame(I, mark);
-    if (!I->doc || (start < 0 && v->shown && !I->touched))
+    if (!interp_doc_peek(I) || (start < 0 && v->shown && !I->touched))
         return false; /* the canvas was not even looked at */
     RsImage *now = img_doc_composite(&v->ctx, I->doc);
     if (!now)
@@ -230,7 +230,7 @@ int view_save_png(Interp *I, const char *name, char *err, size_t cap)
     RsCtx ctx;
     rs_ctx_init(&ctx);
     ctx.files = I->files; /* the run's file policy: its output folder and list */
-    RsImage *im = I->doc ? img_doc_composite(&ctx, I->doc) : NULL;
+    RsImage *im = interp_doc_peek(I) ? img_doc_composite(&ctx, I->doc) : NULL;
     int rc = im ? png_save(&ctx, name, im, NULL) : RS_ERR;
     if (rc != RS_OK)
         snprintf(err, cap, "%s", I->doc ? ctx.err : "nothing was drawn");

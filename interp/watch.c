@@ -103,7 +103,7 @@ static void run_script(Watch *w)
         w->rc = cli_run_script(I, w->o);
         fflush(I->out);
         view_pic_free(&w->view, &w->pic);
-        if (!I->doc)
+        if (!interp_doc_peek(I))
             view_forget(&w->view);
         else if (view_collect(&w->view, I, &mark, &w->pic))
             view_publish(&w->view, &w->pic);

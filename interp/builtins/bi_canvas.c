@@ -129,9 +129,12 @@ static Value bi_canvas(Interp *I, BiArgs *a)
     I->doc_w = w;
     I->doc_h = h;
     I->canvas_made = true;
-    ImgDoc *d = interp_doc(I);
+    I->touched = true;
+    /* the document is made on first use: image(load(...)) of a photo the
+     * canvas's size then makes it from the photo's own pixels (bi_img.c) */
+    const ImgDoc size = {.w = w, .h = h};
     /* the viewport and current position follow the new screen */
-    bgi_setviewport(&I->rs, &I->gs.bgi, d, 0, 0, w - 1, h - 1, 1);
+    bgi_setviewport(&I->rs, &I->gs.bgi, &size, 0, 0, w - 1, h - 1, 1);
     return val_nil();
 }
 

@@ -102,3 +102,14 @@ bool rs_image_equal(const RsImage *a, const RsImage *b)
             return false;
     return true;
 }
+
+bool rs_image_opaque(const RsImage *im)
+{
+    for (int y = 0; y < im->h; y++) {
+        const uint8_t *p = rs_px(im, 0, y);
+        for (int x = 0; x < im->w; x++)
+            if (p[4 * x + 3] != 255)
+                return false;
+    }
+    return true;
+}

@@ -57,6 +57,9 @@ void rs_image_free(RsCtx *ctx, RsImage *im);
 /* Fill every pixel with rgba (4 bytes). */
 void rs_image_fill(RsImage *im, const uint8_t *rgba);
 
+/* True if every pixel of im has alpha 255. */
+bool rs_image_opaque(const RsImage *im);
+
 /* True if both images have the same size and identical pixels. */
 bool rs_image_equal(const RsImage *a, const RsImage *b);
 

@@ -130,7 +130,9 @@ static int copy_blob(RsCtx *ctx, const void *p, size_t n, void **out)
     return RS_OK;
 }
 
-ImgDoc *img_doc_new(RsCtx *ctx, int w, int h)
+/* A w x h document whose background is img (taken over) or, img NULL,
+ * palette entry 0. */
+static ImgDoc *doc_new(RsCtx *ctx, int w, int h, RsImage *img)
 {
     if (rs_image_check_size(ctx, w, h, 0, 0) != RS_OK)
         return NULL;
@@ -142,15 +144,41 @@ ImgDoc *img_doc_new(RsCtx *ctx, int w, int h)
     d->ctx = ctx;
     rs_palette_default(&d->pal);
     cs_mode_defaults(&d->mode, CS_MODE_RGB);
-    ImgLayer *bg = layer_new(ctx, w, h, "background");
+    ImgLayer *bg = img ? layer_alloc(ctx, "background") : layer_new(ctx, w, h, "background");
     if (!bg || insert_at(ctx, d, bg, 0) != RS_OK) {
         layer_free(ctx, bg);
         img_doc_free(ctx, d);
         return NULL;
     }
+    if (img) {
+        bg->img = img; /* no index: as if the opaque img were drawn over entry 0 */
+        return d;
+    }
     RsPaint p = rs_paint_index(&d->pal, 0, RS_OP_COPY);
     img_layer_fill(d, bg, &p);
     return d;
+}
+
+ImgDoc *img_doc_new(RsCtx *ctx, int w, int h)
+{
+    return doc_new(ctx, w, h, NULL);
+}
+
+ImgDoc *img_doc_adopt(RsCtx *ctx, RsImage *img)
+{
+    if (!img->owns || img->stride != (size_t)img->w * 4)
+        return NULL;
+    return doc_new(ctx, img->w, img->h, img);
+}
+
+void img_layer_adopt(RsCtx *ctx, ImgDoc *d, ImgLayer *l, RsImage *img)
+{
+    (void)d;
+    rs_image_free(ctx, l->img);
+    rs_free(ctx, l->index);
+    l->img = img;
+    l->index = NULL;
+    l->index_fill = RS_NOINDEX;
 }
 
 void img_doc_free(RsCtx *ctx, ImgDoc *d)

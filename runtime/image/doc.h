@@ -129,6 +129,13 @@ typedef struct ImgDoc {
 /* New w x h document with one opaque layer "background" filled with palette
  * entry 0 (black). NULL on failure. */
 ImgDoc *img_doc_new(RsCtx *ctx, int w, int h);
+
+/* The document that img_doc_new at img's size followed by drawing the
+ * opaque img over everything gives, without a second copy of the pixels:
+ * its background layer takes img (owned, tightly packed; it belongs to the
+ * document from then on, and stays the caller's when NULL is returned). No
+ * pixel has a palette index. */
+ImgDoc *img_doc_adopt(RsCtx *ctx, RsImage *img);
 void img_doc_free(RsCtx *ctx, ImgDoc *d);
 
 /* Add a transparent layer named `name` on top and make it current.
@@ -162,6 +169,11 @@ void img_doc_canvas(ImgDoc *d, RsCanvas *c);
  * l->index_fill), for code that reads or writes the plane directly. RS_OK
  * (also for an adjustment layer, which has none) or RS_ERR. */
 int img_layer_index(RsCtx *ctx, const ImgDoc *d, ImgLayer *l);
+
+/* Pixel layer l takes the opaque, document-sized, owned and tightly packed
+ * img in place of its pixels (its own are freed): what drawing img over the
+ * whole layer gives, without the copy. No palette index remains. */
+void img_layer_adopt(RsCtx *ctx, ImgDoc *d, ImgLayer *l, RsImage *img);
 
 /* Palette entry i now shows rgb: update the palette and recolour every
  * pixel in every layer drawn with index i. */

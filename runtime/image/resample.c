@@ -218,17 +218,6 @@ static void finish_row(const Job *jb, int k, const float *acc)
     }
 }
 
-static bool has_alpha(const RsImage *im)
-{
-    for (int y = 0; y < im->h; y++) {
-        const uint8_t *p = rs_px(im, 0, y);
-        for (int x = 0; x < im->w; x++)
-            if (p[4 * x + 3] != 255)
-                return true;
-    }
-    return false;
-}
-
 /* Most output rows that any one source row contributes to (scatter ring). */
 static int active_rows(const Taps *v, int oh)
 {
@@ -335,7 +324,7 @@ static int resample_into(RsCtx *ctx, const RsImage *src, long dw, long dh, long 
     memset(&jb, 0, sizeof jb);
     jb.src = src;
     jb.out = out;
-    jb.premul = has_alpha(src);
+    jb.premul = !rs_image_opaque(src);
     int rc = taps_build(ctx, &jb.h, src->w, dw, j0, j0 + out->w, f);
     if (rc == RS_OK)
         rc = taps_build(ctx, &jb.v, src->h, dh, k0, k0 + out->h, f);

@@ -281,7 +281,7 @@ static AnimRec *animation_to_save(Interp *I, AnimRec *r)
         return NULL;
     if (!r->saved)
         return r;
-    if (!I->doc || I->doc->w != r->w || I->doc->h != r->h || !r->prev)
+    if (!interp_doc_peek(I) || I->doc->w != r->w || I->doc->h != r->h || !r->prev)
         return NULL;
     RsImage *im = img_doc_composite(&I->rs, I->doc);
     if (!im)

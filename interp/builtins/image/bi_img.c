@@ -7,6 +7,7 @@
 
 #include "image/blend.h"
 #include "eval.h"
+#include "resolve.h"
 #include "codec/load.h"
 #include "image/resample.h"
 #include "image/select.h"
@@ -553,11 +554,11 @@ static ImgRect image_place(Interp *I, BiArgs *a, int iw, int ih, ImgBox b)
 {
     double sx, sy, tx, ty;
     image_xform(I, &sx, &sy, &tx, &ty);
-    ImgDoc *d = I->doc;
+    int dw = I->doc ? I->doc->w : I->doc_w, dh = I->doc ? I->doc->h : I->doc_h;
     bool fit = a->given[5];
     if (fit && !b.w && !b.h) {            /* fit into the canvas from (x, y) */
-        b.w = (d->w - tx) / sx - b.x;
-        b.h = (d->h - ty) / sy - b.y;
+        b.w = (dw - tx) / sx - b.x;
+        b.h = (dh - ty) / sy - b.y;
     }
     if (!fit) {
         double k = a->given[7] ? img_num_in(I, a, 7, 1e-6, 1e6) : 1;
@@ -598,10 +599,56 @@ static double coord_arg(Interp *I, BiArgs *a, int i)
 }
 
 /* image(img, x, y, w, h, fit:, anchor:, scale:, filter:) */
+/* Is argument i an image value nobody else holds: a load() call written as
+ * the argument itself? (A variable, a list or a function may keep any
+ * other value.) */
+static bool fresh_image_arg(const BiArgs *a, int i)
+{
+    const Ast *n = a->node[i];
+    if (n && n->kind == AST_NAMED)
+        n = n->a;
+    if (!n || n->kind != AST_CALL || n->a->kind != AST_IDENT || n->a->scope != SC_BUILTIN)
+        return false;
+    const Builtin *b = n->a->ref;
+    return b && strcmp(b->name, "load") == 0;
+}
+
+/* Drawing bim at r would replace every pixel of the current layer with
+ * bim's (the canvas's size at its origin, every pixel opaque, a pixel
+ * layer): let the layer take bim's pixels instead of copying them, or make
+ * the document from them when it does not exist yet, so that the photo is
+ * not in memory twice. Only for a value nobody else holds (the caller
+ * checks): it keeps a 1x1 transparent image. False: draw as usual. */
+static bool adopt_image(Interp *I, BgiImage *bim, ImgRect r)
+{
+    RsImage *px = bim->rgba;
+    int dw = I->doc ? I->doc->w : I->doc_w, dh = I->doc ? I->doc->h : I->doc_h;
+    if (r.x != 0 || r.y != 0 || r.w != bim->w || r.h != bim->h || bim->w != dw ||
+        bim->h != dh || bim->index || !px->owns || px->stride != (size_t)px->w * 4 ||
+        (I->doc && !I->doc->layers[I->doc->current]->img) || !rs_image_opaque(px))
+        return false;
+    RsImage *stub = rs_image_new(&I->rs, 1, 1, NULL);
+    if (!stub)
+        return false;
+    if (!I->doc) { /* what interp_doc would make, with the photo drawn over it */
+        if (!(I->doc = img_doc_adopt(&I->rs, px))) {
+            rs_image_free(&I->rs, stub);
+            return false;
+        }
+        I->touched = true;
+        img_doc(I);
+    } else {
+        ImgDoc *d = img_doc(I);
+        img_layer_adopt(&I->rs, d, d->layers[d->current], px);
+    }
+    bim->rgba = stub;
+    bim->w = bim->h = 1;
+    return true;
+}
+
 static Value bi_image(Interp *I, BiArgs *a)
 {
     BgiImage *bim = bi_image_arg(I, a, 0);
-    ImgDoc *d = img_doc(I);
     ImgBox b = {coord_arg(I, a, 1), coord_arg(I, a, 2), 0, 0};
     for (int i = 3; i <= 4; i++)
         if (a->given[i]) {
@@ -618,6 +665,9 @@ static Value bi_image(Interp *I, BiArgs *a)
                                         "\"nearest\", \"bilinear\", \"bicubic\" or \"lanczos\"")
                            : IMG_RS_BILINEAR;
     ImgRect r = image_place(I, a, bim->w, bim->h, b);
+    if (fresh_image_arg(a, 0) && adopt_image(I, bim, r))
+        return val_nil();
+    ImgDoc *d = img_doc(I);
     RsCanvas c;
     img_doc_canvas(d, &c);
     int rc = img_draw(&I->rs, &c, bim->rgba, r, (ImgResample)filt);
