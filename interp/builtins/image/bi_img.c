@@ -630,19 +630,21 @@ static bool adopt_image(Interp *I, BgiImage *bim, ImgRect r)
     RsImage *stub = rs_image_new(&I->rs, 1, 1, NULL);
     if (!stub)
         return false;
-    if (!I->doc) { /* what interp_doc would make, with the photo drawn over it */
-        if (!(I->doc = img_doc_adopt(&I->rs, px))) {
-            rs_image_free(&I->rs, stub);
-            return false;
-        }
-        I->touched = true;
-        img_doc(I);
-    } else {
-        ImgDoc *d = img_doc(I);
-        img_layer_adopt(&I->rs, d, d->layers[d->current], px);
+    ImgDoc *d = I->doc ? img_doc(I) : NULL; /* (may raise: before the hand-over) */
+    if (!d && !(d = img_doc_adopt(&I->rs, px))) {
+        rs_image_free(&I->rs, stub);
+        return false;
     }
+    /* the pixels change owner: the document's now, never both */
     bim->rgba = stub;
     bim->w = bim->h = 1;
+    if (I->doc) {
+        img_layer_adopt(&I->rs, d, d->layers[d->current], px);
+        return true;
+    }
+    I->doc = d; /* what interp_doc would make, with the photo drawn over it */
+    I->touched = true;
+    img_doc(I);
     return true;
 }
 
