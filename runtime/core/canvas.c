@@ -71,16 +71,25 @@ static uint8_t *make_index(RsCanvas *c)
     return p;
 }
 
+/* c->index, or the plane another canvas on the same home has made since c
+ * was set up. */
+static uint8_t *current_index(RsCanvas *c)
+{
+    if (!c->index && c->index_home && *c->index_home)
+        c->index = *c->index_home;
+    return c->index;
+}
+
 uint8_t *rs_canvas_index_put(RsCanvas *c, uint8_t v)
 {
-    if (c->index || !c->index_home || v == c->index_fill)
+    if (current_index(c) || !c->index_home || v == c->index_fill)
         return c->index;
     return make_index(c);
 }
 
 uint8_t *rs_canvas_index_for(RsCanvas *c, const RsPaint *p)
 {
-    if (c->index || !c->index_home)
+    if (current_index(c) || !c->index_home)
         return c->index;
     if (p->op == RS_OP_COPY || p->op == RS_OP_OVER)
         return rs_canvas_index_put(c, p->op == RS_OP_COPY ? p->index : RS_NOINDEX);
@@ -271,7 +280,8 @@ int rs_read(const RsCanvas *c, int x, int y, uint8_t rgba[4], uint8_t *index)
     if (x < 0 || y < 0 || x >= c->img->w || y >= c->img->h)
         return 0;
     memcpy(rgba, rs_px(c->img, x, y), 4);
-    *index = c->index ? c->index[(size_t)y * c->index_stride + x] : c->index_fill;
+    const uint8_t *ix = rs_canvas_plane(c);
+    *index = ix ? ix[(size_t)y * c->index_stride + x] : c->index_fill;
     return 1;
 }
 

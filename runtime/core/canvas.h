@@ -92,6 +92,13 @@ uint8_t *rs_canvas_index_put(RsCanvas *c, uint8_t v);
 /* The same for a write with paint p (whatever its op leaves). */
 uint8_t *rs_canvas_index_for(RsCanvas *c, const RsPaint *p);
 
+/* The plane to read indices from now: c->index, or one that another canvas
+ * on the same home has made since; NULL: every pixel has c->index_fill. */
+static inline const uint8_t *rs_canvas_plane(const RsCanvas *c)
+{
+    return c->index ? c->index : c->index_home ? *c->index_home : NULL;
+}
+
 /* Narrow the clip rectangle (inclusive); it is intersected with the image. */
 void rs_canvas_clip(RsCanvas *c, int x0, int y0, int x1, int y1);
 

@@ -22,7 +22,8 @@ typedef struct Seed {
 static int is_key(const Seed *s, int x, int y)
 {
     const RsCanvas *c = s->c;
-    uint8_t idx = c->index ? c->index[(size_t)y * c->index_stride + x] : c->index_fill;
+    const uint8_t *ix = rs_canvas_plane(c);
+    uint8_t idx = ix ? ix[(size_t)y * c->index_stride + x] : c->index_fill;
     if (idx != RS_NOINDEX && s->key_idx != RS_NOINDEX)
         return idx == s->key_idx;
     return memcmp(rs_px(c->img, x, y), s->key_rgba, 4) == 0;

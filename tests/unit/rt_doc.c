@@ -812,6 +812,18 @@ static void test_lazy_index(RsCtx *ctx)
     CHECK_INT(top->index[0], RS_NOINDEX);
     CHECK_PX(px(top->img, 0, 0), 0xAA, 0, 255, 255);
 
+    /* two canvases on one layer: the plane one makes is the other's too */
+    RsCanvas c1, c2;
+    img_layer_fill(d, top, &black); /* back to one index everywhere: no plane */
+    CHECK(top->index == NULL);
+    img_doc_canvas(d, &c1);
+    img_doc_canvas(d, &c2);
+    rs_plot(&c2, 3, 2, &red);
+    CHECK(rs_read(&c1, 3, 2, rgba, &ix) && ix == 4);
+    rs_plot(&c1, 3, 2, &black); /* entry 0 is the fill, but the plane exists now */
+    CHECK(rs_read(&c2, 3, 2, rgba, &ix) && ix == 0);
+    CHECK(c1.index == top->index && c2.index == top->index);
+
     /* a fill with a palette colour drops the plane again */
     img_layer_fill(d, top, &red);
     CHECK(top->index == NULL && top->index_fill == 4);
