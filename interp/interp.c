@@ -659,6 +659,10 @@ ImgDoc *interp_doc(Interp *I)
         I->doc = img_doc_new(&I->rs, I->doc_w, I->doc_h);
         if (!I->doc)
             interp_rs_fail(I, RS_ERR);
+        /* its fill counts as steps now, not at a later check whose time
+         * depends on the clock: the steps of a run stay the same run to run */
+        if (rs_check(&I->rs) != RS_OK)
+            interp_rs_fail(I, RS_STOP);
     }
     I->touched = true;
     return I->doc;

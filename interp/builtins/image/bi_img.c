@@ -598,7 +598,6 @@ static double coord_arg(Interp *I, BiArgs *a, int i)
     return v;
 }
 
-/* image(img, x, y, w, h, fit:, anchor:, scale:, filter:) */
 /* Is argument i an image value nobody else holds: a load() call written as
  * the argument itself? (A variable, a list or a function may keep any
  * other value.) */
@@ -627,10 +626,10 @@ static bool adopt_image(Interp *I, BgiImage *bim, ImgRect r)
         bim->h != dh || bim->index || !px->owns || px->stride != (size_t)px->w * 4 ||
         (I->doc && !I->doc->layers[I->doc->current]->img) || !rs_image_opaque(px))
         return false;
+    ImgDoc *d = I->doc ? img_doc(I) : NULL; /* may raise: before anything is allocated */
     RsImage *stub = rs_image_new(&I->rs, 1, 1, NULL);
     if (!stub)
         return false;
-    ImgDoc *d = I->doc ? img_doc(I) : NULL; /* (may raise: before the hand-over) */
     if (!d && !(d = img_doc_adopt(&I->rs, px))) {
         rs_image_free(&I->rs, stub);
         return false;
@@ -648,6 +647,7 @@ static bool adopt_image(Interp *I, BgiImage *bim, ImgRect r)
     return true;
 }
 
+/* image(img, x, y, w, h, fit:, anchor:, scale:, filter:) */
 static Value bi_image(Interp *I, BiArgs *a)
 {
     BgiImage *bim = bi_image_arg(I, a, 0);
