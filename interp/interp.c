@@ -394,7 +394,9 @@ _Noreturn static void raise_stop(Interp *I)
     case RS_LIMIT_CPU:
         interp_limit(I, c->limit, NULL, "CPU time limit of %g second%s reached (raise it with "
                      "--max-cpu)", I->lim.max_cpu, I->lim.max_cpu == 1 ? "" : "s");
-    case RS_LIMIT_NONE:
+    case RS_LIMIT_NONE: /* stopped by the hook, or out of memory part way (a canvas) */
+        if (I->mem_refused && strstr(c->err, "out of memory"))
+            memory_limit(I);
         interp_raise(I, 70, NULL, "%s", c->err[0] ? c->err : "stopped");
     default: /* a limit the runtime words itself (output files, ...) */
         interp_limit(I, c->limit, NULL, "%s%s%s", I->cur_bi ? I->cur_bi->name : "",
@@ -657,8 +659,19 @@ ImgDoc *interp_doc(Interp *I)
         I->doc = img_doc_new(&I->rs, I->doc_w, I->doc_h);
         if (!I->doc)
             interp_rs_fail(I, RS_ERR);
+        /* its fill counts as steps now, not at a later check whose time
+         * depends on the clock: the steps of a run stay the same run to run */
+        if (rs_check(&I->rs) != RS_OK)
+            interp_rs_fail(I, RS_STOP);
     }
     I->touched = true;
+    return I->doc;
+}
+
+ImgDoc *interp_doc_peek(Interp *I)
+{
+    if (!I->doc && I->canvas_made)
+        I->doc = img_doc_new(&I->rs, I->doc_w, I->doc_h);
     return I->doc;
 }
 
