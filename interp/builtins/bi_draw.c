@@ -511,7 +511,8 @@ static Value quick_putpixel(Interp *I, const Value *args, int nargs)
         return val_undef();
     BgiColor c = nargs == 3 ? bi_to_bgi(args[2].as.color) : I->gs.bgi.color;
     I->touched = true; /* as interp_doc does */
-    bgi_putpixel(&I->rs, bgs_raw(I), I->doc, (int)x, (int)y, c);
+    if (bgi_putpixel(&I->rs, bgs_raw(I), I->doc, (int)x, (int)y, c) != RS_OK)
+        return val_undef(); /* the plane could not be made: the full path says why */
     return val_nil();
 }
 

@@ -278,12 +278,11 @@ void bgi_clearviewport(BgiState *st, ImgDoc *d)
 
 int bgi_putpixel(RsCtx *ctx, BgiState *st, ImgDoc *d, int x, int y, BgiColor col)
 {
-    (void)ctx;
     int X, Y;
     if (!round_pt(st, x, y, &X, &Y))
         return RS_OK;
     RsPaint p = bgi_paint(d, col, RS_OP_COPY);
-    const ImgLayer *l = d->layers[d->current];
+    ImgLayer *l = d->layers[d->current];
     if (!l->img || p.op != RS_OP_COPY) { /* a mask being painted, or a blend */
         RsCanvas c;
         bgi_canvas(st, d, &c);
@@ -298,6 +297,11 @@ int bgi_putpixel(RsCtx *ctx, BgiState *st, ImgDoc *d, int x, int y, BgiColor col
     if (st->vp_clip &&
         (X < st->vp_left || X > st->vp_right || Y < st->vp_top || Y > st->vp_bottom))
         return RS_OK;
+    /* a layer without its plane yet makes it for an index other than the
+     * one all its pixels have (before the pixel is counted: a caller may
+     * try again on another path) */
+    if (!l->index && p.index != l->index_fill && img_layer_index(ctx, d, l) != RS_OK)
+        return RS_ERR;
     if (d->ctx && rs_tick(d->ctx, 1) != RS_OK)
         return RS_OK; /* stopped: the caller sees ctx->stopped */
     memcpy(rs_px(l->img, X, Y), p.rgba, 4);
