@@ -7,7 +7,7 @@ SRC := bench_draw2d.c $(RT)/core/rs.c $(RT)/core/image.c $(RT)/core/canvas.c $(R
        $(RT)/raster2d/d2_curve.c $(RT)/raster2d/d2_clip.c $(RT)/raster2d/d2_seed.c
 LIBS := $(shell pkg-config --libs cairo) -lm
 
-bench_draw2d: $(SRC) $(RT)/raster2d/d2.h
+bench_draw2d: $(SRC) $(RT)/raster2d/d2.h $(RT)/raster2d/d2_span.h ../median.h
 	$(CC) $(CFLAGS) -o $@ $(SRC) $(LIBS)
 
 run: bench_draw2d

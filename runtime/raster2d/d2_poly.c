@@ -1,13 +1,12 @@
 /* d2_poly: pattern spans, scan-line polygon fill (aliased and anti-aliased)
  * and anti-aliased strokes built as polygons. */
 #include "d2.h"
+#include "d2_span.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdbool.h>
 #include <string.h>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 D2Pen d2_pen(const RsPaint *p)
 {
@@ -38,62 +37,11 @@ int d2_check_coords(RsCtx *ctx, const double *xy, int n)
     return RS_OK;
 }
 
-/* n pixels of colour v at d, in 16-byte stores (SSE2 on x86-64, else
- * 8-byte ones): a fill's inner loop, where memcpy from a prepared row and
- * glibc's memset cost more than the pixels on the short spans of shapes. */
-static inline void store_px(uint8_t *d, size_t n, uint32_t v)
-{
-    size_t i = 0;
-#if defined(__SSE2__)
-    __m128i q = _mm_set1_epi32((int)v);
-    for (; i + 8 <= n; i += 8) {
-        _mm_storeu_si128((__m128i *)(void *)(d + 4 * i), q);
-        _mm_storeu_si128((__m128i *)(void *)(d + 4 * i + 16), q);
-    }
-    if (i + 4 <= n) {
-        _mm_storeu_si128((__m128i *)(void *)(d + 4 * i), q);
-        i += 4;
-    }
-#else
-    uint64_t q = (uint64_t)v << 32 | v;
-    for (; i + 2 <= n; i += 2)
-        memcpy(d + 4 * i, &q, 8);
-#endif
-    for (; i < n; i++)
-        memcpy(d + 4 * i, &v, 4);
-}
-
-/* n bytes of the index plane: memset only for long runs. */
-static inline void store_index(uint8_t *d, size_t n, uint8_t v)
-{
-    if (n >= 64) {
-        memset(d, v, n);
-        return;
-    }
-    size_t i = 0;
-    uint64_t q = 0x0101010101010101ull * v;
-    for (; i + 8 <= n; i += 8)
-        memcpy(d + i, &q, 8);
-    for (; i < n; i++)
-        d[i] = v;
-}
-
-/* COPY of an opaque paint over pixels x0..x1 of row y, already clipped. */
-static void span_copy(RsCanvas *c, int x0, int x1, int y, const RsPaint *p)
-{
-    size_t n = (size_t)(x1 - x0 + 1);
-    uint32_t v;
-    memcpy(&v, p->rgba, 4);
-    store_px(rs_px(c->img, x0, y), n, v);
-    if (c->index)
-        store_index(c->index + (size_t)y * c->index_stride + x0, n, p->index);
-}
-
 /* Write a clipped run with one paint. */
 static void span_paint(RsCanvas *c, int x0, int x1, int y, const RsPaint *p)
 {
     if (p->op == RS_OP_COPY)
-        span_copy(c, x0, x1, y, p);
+        d2_span_solid(c, x0, x1, y, p);
     else
         rs_span(c, x0, x1, y, p);
 }
@@ -156,16 +104,14 @@ typedef struct Edge {
     double x0, y0;  /* upper end */
     double y1;      /* lower end's y (> y0) */
     double slope;   /* dx/dy */
-    int64_t fx;     /* aliased fill: x at the current row, 32.32 fixed point */
-    int64_t fdx;    /* slope in 32.32 (0 for an edge that spans at most one row) */
-    int fixed;      /* 1 if both ends are within FIX_LIMIT: step fx, else recompute */
+    int fixed;      /* 1 if both ends are within FIX_LIMIT/2: the aliased fill steps
+                       x in 32.32, else recomputes it every row */
     int dir;        /* +1 if the contour goes downwards here, -1 upwards */
 } Edge;
 
-/* A crossing of the current scanline. */
+/* A crossing of the current sub-scanline (anti-aliased fill). */
 typedef struct Cross {
-    double x;       /* anti-aliased fill */
-    int64_t fx;     /* aliased fill, 32.32 */
+    double x;
     int dir;
 } Cross;
 
@@ -185,7 +131,11 @@ typedef struct Scan {
     int ne;
     int *act;       /* indices of active edges */
     int nact;
-    Cross *cr;      /* crossings of one scanline */
+    Cross *cr;      /* crossings of one sub-scanline (anti-aliased fill) */
+    struct Act *live; /* active edges of the aliased fill, sorted by x */
+    int nlive;
+    int next_end;   /* aliased fill: first row at which a live edge ends */
+    int far;        /* some edge is not stepped (an end beyond FIX_LIMIT/2) */
     double ymin, ymax, xmin, xmax;
     void *heap;     /* one block holding e, act and cr when not on the stack */
     RsCtx *ctx;     /* re-sorting counts its moves as work here */
@@ -193,6 +143,7 @@ typedef struct Scan {
 } Scan;
 
 enum { SCAN_STACK_EDGES = 64 };
+enum { ACT_BYTES = 32 }; /* sizeof(struct Act), below (checked there) */
 
 static void edge_add(Scan *s, const double *a, const double *b)
 {
@@ -206,6 +157,7 @@ static void edge_add(Scan *s, const double *a, const double *b)
     e->y1 = u[1];
     e->slope = (u[0] - t[0]) / (u[1] - t[1]);
     e->fixed = fabs(t[0]) < FIX_LIMIT / 2 && fabs(u[0]) < FIX_LIMIT / 2;
+    s->far |= !e->fixed;
     e->dir = down ? 1 : -1;
 }
 
@@ -278,7 +230,8 @@ static int scan_build(RsCtx *ctx, Scan *s, const double *xy, const int *counts, 
     if (d2_check_coords(ctx, xy, (int)total) != RS_OK)
         return RS_ERR;
     size_t n = (size_t)total + 1;
-    size_t bytes = n * (2 * sizeof(Edge) + sizeof(int) + sizeof(Cross));
+    size_t each = 2 * sizeof(Edge) + sizeof(Cross) + ACT_BYTES + sizeof(int);
+    size_t bytes = n * each;
     memset(s, 0, sizeof *s);
     s->ctx = ctx;
     char *mem = stack;
@@ -289,7 +242,8 @@ static int scan_build(RsCtx *ctx, Scan *s, const double *xy, const int *counts, 
     }
     s->e = (Edge *)mem;
     s->cr = (Cross *)(mem + n * 2 * sizeof(Edge));
-    s->act = (int *)(mem + n * (2 * sizeof(Edge) + sizeof(Cross)));
+    s->live = (struct Act *)(mem + n * (2 * sizeof(Edge) + sizeof(Cross)));
+    s->act = (int *)(mem + n * (each - sizeof(int)));
     scan_edges(s, xy, counts, ncont);
     if (s->ne > 64)
         edges_msort(s->e, s->e + s->ne, s->ne);
@@ -317,7 +271,7 @@ static int scan_cross(Scan *s, double y, int *next)
         if (e->y1 <= y)
             continue; /* finished: drop from the active set */
         s->act[keep++] = s->act[i];
-        Cross c = {.x = e->x0 + (y - e->y0) * e->slope, .fx = 0, .dir = e->dir};
+        Cross c = {.x = e->x0 + (y - e->y0) * e->slope, .dir = e->dir};
         int j = m++;
         while (j > 0 && s->cr[j - 1].x > c.x) {
             s->cr[j] = s->cr[j - 1];
@@ -334,65 +288,109 @@ static int scan_cross(Scan *s, double y, int *next)
     return s->stopped ? 0 : m;
 }
 
-/* x of an edge at row y in 32.32: stepped for edges with both ends near
- * the canvas (exact integer steps, so polygons sharing an edge agree on
- * every row), recomputed and clamped for far-away ones. */
-static int64_t edge_fx(Edge *e, int y, int first)
+/* {====== Aliased fill ======} */
+
+/* An active edge of the aliased fill. The list of them stays sorted by x
+ * from row to row, so re-sorting it is nearly free. */
+typedef struct Act {
+    int64_t fx;     /* x at the current row, 32.32 */
+    int64_t fdx;    /* step per row, for stepped edges */
+    const Edge *e;  /* NULL for stepped edges; else x is recomputed from it every row */
+    int end;        /* first row the edge no longer crosses */
+    int dir;        /* +1 if the contour goes downwards here, -1 upwards */
+} Act;
+
+_Static_assert(sizeof(Act) == ACT_BYTES, "ACT_BYTES must be sizeof(Act)");
+
+/* x of edge e at row y in 32.32. */
+static int64_t edge_x_at(const Edge *e, int y)
 {
-    if (!e->fixed)
-        return to_fixed(e->x0 + (y - e->y0) * e->slope);
-    if (first) {
-        e->fx = to_fixed(e->x0 + (y - e->y0) * e->slope);
-        e->fdx = fabs(e->slope) < FIX_LIMIT ? to_fixed(e->slope) : 0; /* else: one row */
-    } else {
-        e->fx += e->fdx;
-    }
-    return e->fx;
+    return to_fixed(e->x0 + (y - e->y0) * e->slope);
 }
 
-/* Crossings of pixel row y, sorted by x. The active list stays sorted
- * between rows, so re-sorting it is nearly free. */
-static int scan_row(Scan *s, int y, int *next)
+/* Activate edge e at row y (e->y0 <= y < e->y1; last is the last row drawn).
+ * Edges with both ends near the canvas are stepped (exact integer steps, so
+ * polygons sharing an edge agree on every row); far-away ones are
+ * recomputed and clamped every row. */
+static void act_start(Act *a, const Edge *e, int y, int last)
 {
-    int keep = 0;
-    for (int i = 0; i < s->nact; i++) {
-        int k = s->act[i];
-        if (s->e[k].y1 <= y)
-            continue; /* finished */
-        s->act[keep++] = k;
-        s->e[k].fx = edge_fx(&s->e[k], y, 0);
-    }
-    s->nact = keep;
-    while (*next < s->ne && s->e[*next].y0 <= y) {
-        Edge *e = &s->e[(*next)++];
-        if (e->y1 <= y)
-            continue; /* between two rows: covers no pixel centre */
-        e->fx = edge_fx(e, y, 1);
-        s->act[s->nact++] = (int)(e - s->e);
-    }
+    a->fx = edge_x_at(e, y);
+    a->fdx = fabs(e->slope) < FIX_LIMIT ? to_fixed(e->slope) : 0; /* else: one row */
+    a->e = e->fixed ? NULL : e;
+    a->end = e->y1 > last ? last + 1 : (int)ceil(e->y1); /* y1 <= row iff ceil(y1) <= row */
+    a->dir = e->dir;
+}
+
+/* Sort the n live edges by x (insertion sort: they were sorted on the row
+ * before). Counts the moves as work; RS_STOP if a limit is reached. */
+static int live_sort(Scan *s, int n)
+{
+    Act *l = s->live;
     uint64_t moves = 0;
-    for (int i = 1; i < s->nact; i++) {
-        int k = s->act[i], j = i;
-        int64_t x = s->e[k].fx;
-        while (j > 0 && s->e[s->act[j - 1]].fx > x) {
-            s->act[j] = s->act[j - 1];
+    for (int i = 1; i < n; i++) {
+        if (l[i - 1].fx <= l[i].fx)
+            continue;
+        Act k = l[i];
+        int j = i;
+        while (j > 0 && l[j - 1].fx > k.fx) {
+            l[j] = l[j - 1];
             j--;
         }
-        s->act[j] = k;
+        l[j] = k;
         moves += (uint64_t)(i - j);
         if (moves >= 65536) { /* edges that cross a lot make a row long to sort */
-            if (rs_tick(s->ctx, moves) != RS_OK) {
-                s->stopped = 1;
-                return 0;
-            }
+            if (rs_tick(s->ctx, moves) != RS_OK)
+                return RS_STOP;
             moves = 0;
         }
     }
-    for (int i = 0; i < s->nact; i++) {
-        s->cr[i].fx = s->e[s->act[i]].fx;
-        s->cr[i].dir = s->e[s->act[i]].dir;
+    return RS_OK;
+}
+
+/* Drop the live edges that end at or before row y; s->next_end becomes
+ * the first row at which another one ends. */
+static void live_drop(Scan *s, int y)
+{
+    Act *l = s->live;
+    int keep = 0, end = INT_MAX;
+    for (int i = 0; i < s->nlive; i++) {
+        if (l[i].end <= y)
+            continue;
+        if (keep != i)
+            l[keep] = l[i];
+        end = l[i].end < end ? l[i].end : end;
+        keep++;
     }
-    return s->nact;
+    s->nlive = keep;
+    s->next_end = end;
+}
+
+/* Move the live edges to row y: drop finished ones, step the others, add
+ * those starting at y (*next is the first edge, by y0, not yet looked at),
+ * sort. Returns the number of crossings, or -1 if a limit was reached. */
+static inline int live_row(Scan *s, int y, int last, int *next)
+{
+    Act *l = s->live;
+    if (y >= s->next_end)
+        live_drop(s, y);
+    int n = s->nlive;
+    if (s->far) {
+        for (int i = 0; i < n; i++)
+            l[i].fx = l[i].e ? edge_x_at(l[i].e, y) : l[i].fx + l[i].fdx;
+    } else {
+        for (int i = 0; i < n; i++)
+            l[i].fx += l[i].fdx;
+    }
+    while (*next < s->ne && s->e[*next].y0 <= y) {
+        const Edge *e = &s->e[(*next)++];
+        if (!(e->y1 > y))
+            continue; /* between two rows: covers no pixel centre */
+        act_start(&l[n], e, y, last);
+        s->next_end = l[n].end < s->next_end ? l[n].end : s->next_end;
+        n++;
+    }
+    s->nlive = n;
+    return live_sort(s, n) == RS_OK ? n : -1;
 }
 
 /* First pixel whose centre is at or right of the 32.32 x, within [lo, hi]. */
@@ -416,22 +414,23 @@ static int ceil_clamp(double x, int lo, int hi)
     return i < x ? i + 1 : i;
 }
 
-/* Fill the spans of one scanline: pixels whose centre is in [xa, xb). */
-static void scan_spans(RsCanvas *c, const Scan *s, int m, D2Rule rule, int y, const D2Fill *f,
+/* Fill the spans of row y between the m sorted crossings: pixels whose
+ * centre is in [xa, xb), by the rule. */
+static inline void live_spans(RsCanvas *c, const Act *l, int m, D2Rule rule, int y, const D2Fill *f,
                        bool solid)
 {
     int lo = c->cx0, hi = c->cx1 + 1, wind = 0;
     for (int i = 0; i + 1 < m; i += rule == D2_EVENODD ? 2 : 1) {
         if (rule != D2_EVENODD) {
-            wind += s->cr[i].dir;
+            wind += l[i].dir;
             if (wind == 0)
                 continue;
         }
-        int a = fceil_clamp(s->cr[i].fx, lo, hi), b = fceil_clamp(s->cr[i + 1].fx, lo, hi) - 1;
+        int a = fceil_clamp(l[i].fx, lo, hi), b = fceil_clamp(l[i + 1].fx, lo, hi) - 1;
         if (a > b)
             continue;
         if (solid)
-            span_copy(c, a, b, y, &f->fg); /* clipped already */
+            d2_span_solid(c, a, b, y, &f->fg); /* clipped already */
         else
             fill_span(c, a, b, y, f);
     }
@@ -447,6 +446,45 @@ static int scan_rows(const RsCanvas *c, double ymin, double ymax, int *y0, int *
     return *y0 <= *y1;
 }
 
+/* Rows y0..y1 of the aliased fill of the edge table s. */
+static int fill_rows(RsCtx *ctx, RsCanvas *c, Scan *s, int y0, int y1, D2Rule rule,
+                     const D2Fill *f)
+{
+    bool solid = f->fg.op == RS_OP_COPY;
+    for (int k = 0; k < 8; k++)
+        solid = solid && f->pat[k] == 0xFF;
+    bool fast = solid && rule == D2_EVENODD; /* the usual case, spans written inline */
+    int lo = c->cx0, hi = c->cx1 + 1, next = 0;
+    uint64_t work = 0;
+    s->nlive = 0;
+    s->next_end = INT_MAX;
+    /* edges entirely above the first visible row never activate */
+    while (next < s->ne && s->e[next].y1 <= y0)
+        next++;
+    for (int y = y0; y <= y1; y++) {
+        int m = live_row(s, y, y1, &next);
+        if (m < 0)
+            return RS_STOP;
+        const Act *l = s->live;
+        if (fast) {
+            for (int i = 0; i + 1 < m; i += 2) {
+                int a = fceil_clamp(l[i].fx, lo, hi), b = fceil_clamp(l[i + 1].fx, lo, hi) - 1;
+                if (a <= b)
+                    d2_span_solid(c, a, b, y, &f->fg);
+            }
+        } else {
+            live_spans(c, l, m, rule, y, f, solid);
+        }
+        work += (uint64_t)m + 16;
+        if (work >= 4096) {
+            if (rs_tick(ctx, work) != RS_OK)
+                return RS_STOP;
+            work = 0;
+        }
+    }
+    return rs_tick(ctx, work);
+}
+
 int d2_fill_polys(RsCtx *ctx, RsCanvas *c, const double *xy, const int *counts, int ncont,
                   D2Rule rule, const D2Fill *f)
 {
@@ -454,31 +492,9 @@ int d2_fill_polys(RsCtx *ctx, RsCanvas *c, const double *xy, const int *counts, 
     Scan s;
     if (scan_build(ctx, &s, xy, counts, ncont, stack, sizeof stack) != RS_OK)
         return RS_ERR;
-    int y0, y1, next = 0, st = RS_OK;
-    if (scan_rows(c, s.ymin, s.ymax, &y0, &y1)) {
-        /* edges entirely above the first visible row never activate */
-        while (next < s.ne && s.e[next].y1 <= y0)
-            next++;
-        uint64_t work = 0;
-        bool solid = f->fg.op == RS_OP_COPY;
-        for (int k = 0; k < 8; k++)
-            solid = solid && f->pat[k] == 0xFF;
-        for (int y = y0; y <= y1 && st == RS_OK; y++) {
-            int m = scan_row(&s, y, &next);
-            if (s.stopped) {
-                st = RS_STOP;
-                break;
-            }
-            scan_spans(c, &s, m, rule, y, f, solid);
-            work += (uint64_t)m + 16;
-            if (work >= 4096) {
-                st = rs_tick(ctx, work);
-                work = 0;
-            }
-        }
-        if (st == RS_OK)
-            st = rs_tick(ctx, work);
-    }
+    int y0, y1, st = RS_OK;
+    if (scan_rows(c, s.ymin, s.ymax, &y0, &y1))
+        st = fill_rows(ctx, c, &s, y0, y1, rule, f);
     scan_free(ctx, &s);
     return st;
 }

@@ -1,0 +1,92 @@
+#ifndef GFX_D2_SPAN_H
+#define GFX_D2_SPAN_H
+/*
+ * d2_span: the solid-span stores the fills share (internal to raster2d).
+ *
+ * A filled shape is a run of horizontal spans, most of them short (a
+ * polygon's average about 30 pixels, a circle's about 100), so what a span
+ * costs besides its bytes decides a fill's speed: these are inline, take a
+ * span already clipped, and write the RGBA row in 16-byte stores (SSE2 on
+ * x86-64, 8-byte ones elsewhere) and the palette-index plane, when the
+ * canvas has one, in 16- or 8-byte stores. Nothing is owned.
+ */
+#include "core/canvas.h"
+
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+/* n pixels of colour v at d. From 8 pixels on, the first and last 16 bytes
+ * are stored unaligned and the middle in aligned 16-byte stores (the
+ * overlaps rewrite the same colour: rows are 4-byte aligned, so every store
+ * is in phase with the pixels). */
+static inline void d2_store_px(uint8_t *d, size_t n, uint32_t v)
+{
+    size_t i = 0;
+#if defined(__SSE2__)
+    __m128i q = _mm_set1_epi32((int)v);
+    if (n >= 8 && !((uintptr_t)d & 3)) {
+        uint8_t *e = d + 4 * n;
+        uint8_t *p = (uint8_t *)(((uintptr_t)d + 16) & ~(uintptr_t)15);
+        _mm_storeu_si128((__m128i *)(void *)d, q);
+        for (; p + 32 <= e; p += 32) {
+            _mm_store_si128((__m128i *)(void *)p, q);
+            _mm_store_si128((__m128i *)(void *)(p + 16), q);
+        }
+        if (p + 16 <= e)
+            _mm_store_si128((__m128i *)(void *)p, q);
+        _mm_storeu_si128((__m128i *)(void *)(e - 16), q);
+        return;
+    }
+    for (; i + 4 <= n; i += 4)
+        _mm_storeu_si128((__m128i *)(void *)(d + 4 * i), q);
+#else
+    uint64_t q = (uint64_t)v << 32 | v;
+    for (; i + 2 <= n; i += 2)
+        memcpy(d + 4 * i, &q, 8);
+#endif
+    for (; i < n; i++)
+        memcpy(d + 4 * i, &v, 4);
+}
+
+/* n bytes of value v at d (the index plane): wide stores, with the last
+ * one overlapping the ones before instead of a byte loop. */
+static inline void d2_store_index(uint8_t *d, size_t n, uint8_t v)
+{
+    size_t i = 0;
+#if defined(__SSE2__)
+    if (n >= 16) {
+        __m128i q = _mm_set1_epi8((char)v);
+        for (; i + 16 <= n; i += 16)
+            _mm_storeu_si128((__m128i *)(void *)(d + i), q);
+        _mm_storeu_si128((__m128i *)(void *)(d + n - 16), q);
+        return;
+    }
+#endif
+    uint64_t q = 0x0101010101010101ull * v;
+    if (n >= 8) {
+        for (; i + 8 <= n; i += 8)
+            memcpy(d + i, &q, 8);
+        memcpy(d + n - 8, &q, 8);
+        return;
+    }
+    for (; i < n; i++)
+        d[i] = v;
+}
+
+/* Opaque COPY paint over pixels x0..x1 (x0 <= x1) of row y, already
+ * clipped: the RGBA and, if the canvas has it, the index plane. */
+static inline void d2_span_solid(RsCanvas *c, int x0, int x1, int y, const RsPaint *p)
+{
+    size_t n = (size_t)(x1 - x0 + 1);
+    uint32_t v;
+    memcpy(&v, p->rgba, 4);
+    d2_store_px(rs_px(c->img, x0, y), n, v);
+    if (c->index)
+        d2_store_index(c->index + (size_t)y * c->index_stride + (size_t)x0, n, p->index);
+}
+
+#endif
