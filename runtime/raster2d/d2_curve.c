@@ -1,6 +1,7 @@
 /* d2_curve: midpoint circle and ellipse, arcs with thickness, filled
  * ellipses and pie slices; huge radii fall back to float polygons. */
 #include "d2.h"
+#include "d2_span.h"
 
 #include <limits.h>
 #include <math.h>
@@ -338,6 +339,37 @@ static int rows_paint(RsCtx *ctx, const Sink *s, const int *eo, int ro, const in
     return RS_OK;
 }
 
+/* Is f one opaque COPY paint with every pattern bit set? */
+static int fill_is_solid(const D2Fill *f)
+{
+    int solid = f->fg.op == RS_OP_COPY;
+    for (int k = 0; k < 8; k++)
+        solid = solid && f->pat[k] == 0xFF;
+    return solid;
+}
+
+/* rows_paint for a whole solid shape: rows cy - k and cy + k both span
+ * cx - ext[k] .. cx + ext[k], clipped once for the pair and written with
+ * the inline span stores. */
+static int rows_solid(RsCtx *ctx, RsCanvas *c, long long cx, long long cy, const int *ext,
+                      int ry, const RsPaint *p)
+{
+    for (int k = 0; k <= ry; k++) {
+        long long a = cx - ext[k], b = cx + ext[k];
+        a = a < c->cx0 ? c->cx0 : a;
+        b = b > c->cx1 ? c->cx1 : b;
+        if (a <= b) {
+            if (cy - k >= c->cy0 && cy - k <= c->cy1)
+                d2_span_solid(c, (int)a, (int)b, (int)(cy - k), p);
+            if (k && cy + k >= c->cy0 && cy + k <= c->cy1)
+                d2_span_solid(c, (int)a, (int)b, (int)(cy + k), p);
+        }
+        if (rs_tick(ctx, (uint64_t)ext[k] * 2 + 1) != RS_OK)
+            return RS_STOP;
+    }
+    return RS_OK;
+}
+
 /* The ring of thickness t around the curve (rx, ry): outer radii + t/2,
  * hole = filled rows of radii - (t-1)/2 - 1. */
 static int ring(RsCtx *ctx, Sink *s, int rx, int ry, int t)
@@ -400,7 +432,8 @@ static int fill_region(RsCtx *ctx, RsCanvas *c, int cx, int cy, int rx, int ry, 
     s.filter = span < 360;
     s.st = st;
     s.span = span;
-    int r = rows_paint(ctx, &s, ext, ry, NULL, -1, f);
+    int r = span >= 360 && fill_is_solid(f) ? rows_solid(ctx, c, cx, cy, ext, ry, &f->fg)
+                                            : rows_paint(ctx, &s, ext, ry, NULL, -1, f);
     rs_free(ctx, heap);
     return r;
 }

@@ -502,6 +502,76 @@ static void test_poly_reference(RsCtx *ctx)
     img_doc_free(ctx, d);
 }
 
+/* Two canvases of 96x80 over their own RGBA and (with_index) index plane,
+ * clipped alike, for drawing the same shapes two ways. */
+typedef struct Twin {
+    RsImage *img[2];
+    uint8_t index[2][96 * 80];
+    RsCanvas c[2];
+} Twin;
+
+static void twin_init(RsCtx *ctx, Twin *t, int with_index, const RsPalette *pal)
+{
+    for (int k = 0; k < 2; k++) {
+        t->img[k] = rs_image_new(ctx, 96, 80, NULL);
+        rs_image_fill(t->img[k], (const uint8_t[4]){0, 0, 0, 255});
+        memset(t->index[k], 0, sizeof t->index[k]);
+        rs_canvas_init(&t->c[k], t->img[k], with_index ? t->index[k] : NULL, 96, pal);
+        rs_canvas_clip(&t->c[k], 5, 3, 87, 70);
+    }
+}
+
+/* Do both canvases hold the same pixels and indices? Frees them. */
+static int twin_same(RsCtx *ctx, Twin *t)
+{
+    int same = memcmp(t->index[0], t->index[1], sizeof t->index[0]) == 0;
+    for (int y = 0; y < 80; y++)
+        same = same && memcmp(rs_px(t->img[0], 0, y), rs_px(t->img[1], 0, y), 96 * 4) == 0;
+    rs_image_free(ctx, t->img[0]);
+    rs_image_free(ctx, t->img[1]);
+    return same;
+}
+
+/* Solid fills take fast paths (polygons: even-odd spans written inline;
+ * ellipses: both mirrored rows from one clipped extent). They must cover
+ * exactly the pixels of the general path, which a pattern fill whose two
+ * paints are the same colour takes: random polygons (some vertices far
+ * outside, so edges are recomputed instead of stepped) and ellipses, half
+ * of them crossing the clip rectangle, on canvases with and without the
+ * index plane, in a palette colour and an RGB one. */
+static void test_solid_fast_paths(RsCtx *ctx)
+{
+    RsPalette pal;
+    rs_palette_default(&pal);
+    uint64_t seed = 11;
+    int bad = 0;
+    for (int k = 0; k < 240; k++) {
+        Twin t;
+        twin_init(ctx, &t, k & 1, &pal);
+        RsPaint p = k & 2 ? rs_paint_index(&pal, 1 + k % 15, RS_OP_COPY)
+                          : rs_paint_rgba((const uint8_t[4]){200, (uint8_t)k, 30, 255},
+                                          RS_OP_COPY);
+        D2Fill solid = d2_fill_solid(&p), general = solid;
+        memset(general.pat, 0x5A, sizeof general.pat);
+        double v[16];
+        int n = 3 + k % 6;
+        for (int i = 0; i < 2 * n; i++) {
+            seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+            v[i] = (double)(seed >> 40) / (1 << 24) * 110 - 10;
+        }
+        if (k % 8 == 5)
+            v[0] = -3e9; /* beyond 32.32 stepping */
+        for (int s = 0; s < 2; s++) {
+            const D2Fill *f = s ? &general : &solid;
+            d2_fill_poly(ctx, &t.c[s], v, n, k & 4 ? D2_NONZERO : D2_EVENODD, f);
+            d2_fill_ellipse(ctx, &t.c[s], (int)v[2], (int)v[3], k % 37, (k * 7) % 29, f);
+            d2_fill_ellipse(ctx, &t.c[s], (int)v[4], (int)v[5], k % 23, k % 23, f);
+        }
+        bad += !twin_same(ctx, &t);
+    }
+    CHECK_INT(bad, 0);
+}
+
 static void test_seed_fills(RsCtx *ctx)
 {
     RsCanvas c;
@@ -655,6 +725,7 @@ int main(void)
     test_sutherland_hodgman(&ctx);
     test_polygons(&ctx);
     test_poly_reference(&ctx);
+    test_solid_fast_paths(&ctx);
     test_seed_fills(&ctx);
     test_clip_rect_and_huge(&ctx);
     test_aa(&ctx);
