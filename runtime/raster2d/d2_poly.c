@@ -103,6 +103,7 @@ void d2_fill_rect(RsCanvas *c, int x0, int y0, int x1, int y1, const D2Fill *f)
 typedef struct Edge {
     double x0, y0;  /* upper end */
     double y1;      /* lower end's y (> y0) */
+    int row0;       /* aliased fill: first row at or below y0 (clamped to +-2^30) */
     double slope;   /* dx/dy */
     int fixed;      /* 1 if both ends are within FIX_LIMIT/2: the aliased fill steps
                        x in 32.32, else recomputes it every row */
@@ -122,7 +123,9 @@ typedef struct Cross {
 static int64_t to_fixed(double v)
 {
     v = v < -FIX_LIMIT ? -FIX_LIMIT : v > FIX_LIMIT ? FIX_LIMIT : v;
-    return (int64_t)floor(v * FIX_ONE + 0.5);
+    double u = v * FIX_ONE + 0.5; /* |u| <= 2^62 + 1/2 */
+    int64_t t = (int64_t)u;       /* truncated; floor is one less below zero */
+    return t > u ? t - 1 : t;
 }
 
 /* Scratch for one fill: edges sorted by y0, the active set and crossings. */
@@ -155,6 +158,8 @@ static void edge_add(Scan *s, const double *a, const double *b)
     e->x0 = t[0];
     e->y0 = t[1];
     e->y1 = u[1];
+    e->row0 = t[1] <= -FIX_LIMIT ? -(int)FIX_LIMIT : t[1] >= FIX_LIMIT ? (int)FIX_LIMIT
+                                                                     : (int)ceil(t[1]);
     e->slope = (u[0] - t[0]) / (u[1] - t[1]);
     e->fixed = fabs(t[0]) < FIX_LIMIT / 2 && fabs(u[0]) < FIX_LIMIT / 2;
     s->far |= !e->fixed;
@@ -323,7 +328,7 @@ static void act_start(Act *a, const Edge *e, int y, int last)
 
 /* Sort the n live edges by x (insertion sort: they were sorted on the row
  * before). Counts the moves as work; RS_STOP if a limit is reached. */
-static int live_sort(Scan *s, int n)
+static inline int live_sort(Scan *s, int n)
 {
     Act *l = s->live;
     uint64_t moves = 0;
@@ -381,8 +386,8 @@ static inline int live_row(Scan *s, int y, int last, int *next)
         for (int i = 0; i < n; i++)
             l[i].fx += l[i].fdx;
     }
-    while (*next < s->ne && s->e[*next].y0 <= y) {
-        const Edge *e = &s->e[(*next)++];
+    for (; *next < s->ne && s->e[*next].row0 <= y; (*next)++) { /* y0 <= y */
+        const Edge *e = &s->e[*next];
         if (!(e->y1 > y))
             continue; /* between two rows: covers no pixel centre */
         act_start(&l[n], e, y, last);
@@ -393,6 +398,12 @@ static inline int live_row(Scan *s, int y, int last, int *next)
     return live_sort(s, n) == RS_OK ? n : -1;
 }
 
+/* First pixel whose centre is at or right of the 32.32 x. */
+static inline int fceil(int64_t fx)
+{
+    return (int)((fx + 0xFFFFFFFFLL) >> 32);
+}
+
 /* First pixel whose centre is at or right of the 32.32 x, within [lo, hi]. */
 static int fceil_clamp(int64_t fx, int lo, int hi)
 {
@@ -400,7 +411,7 @@ static int fceil_clamp(int64_t fx, int lo, int hi)
         return lo;
     if (fx > (int64_t)hi << 32)
         return hi;
-    return (int)((fx + 0xFFFFFFFFLL) >> 32);
+    return fceil(fx);
 }
 
 /* Pixel index of the first centre at or right of x, clamped near [lo, hi]. */
@@ -455,6 +466,9 @@ static int fill_rows(RsCtx *ctx, RsCanvas *c, Scan *s, int y0, int y1, D2Rule ru
         solid = solid && f->pat[k] == 0xFF;
     bool fast = solid && rule == D2_EVENODD; /* the usual case, spans written inline */
     int lo = c->cx0, hi = c->cx1 + 1, next = 0;
+    /* A polygon a pixel inside the clip needs no clamping: a stepped x
+     * strays from its edge by at most 2^-33 pixel per row, so it stays in (lo, hi). */
+    bool inside = s->xmin >= lo + 1.0 && s->xmax <= hi - 1.0;
     uint64_t work = 0;
     s->nlive = 0;
     s->next_end = INT_MAX;
@@ -466,7 +480,15 @@ static int fill_rows(RsCtx *ctx, RsCanvas *c, Scan *s, int y0, int y1, D2Rule ru
         if (m < 0)
             return RS_STOP;
         const Act *l = s->live;
-        if (fast) {
+        if (fast && inside) {
+            for (int i = 0; i + 1 < m; i += 2) {
+                int a = fceil(l[i].fx), b = fceil(l[i + 1].fx) - 1;
+                if (a <= b) {
+                    d2_span_solid(c, a, b, y, &f->fg);
+                    d2_span_prefetch(c, a, y + 1); /* the next row */
+                }
+            }
+        } else if (fast) {
             for (int i = 0; i + 1 < m; i += 2) {
                 int a = fceil_clamp(l[i].fx, lo, hi), b = fceil_clamp(l[i + 1].fx, lo, hi) - 1;
                 if (a <= b)

@@ -89,4 +89,20 @@ static inline void d2_span_solid(RsCanvas *c, int x0, int x1, int y, const RsPai
         d2_store_index(c->index + (size_t)y * c->index_stride + (size_t)x0, n, p->index);
 }
 
+/* Ask for pixel (x, y) (and its index) ahead of a span's stores there, if
+ * row y is inside the clip: a fill's rows are a stride apart, a step the
+ * hardware prefetchers do not follow for short spans. No effect on pixels. */
+static inline void d2_span_prefetch(const RsCanvas *c, int x, int y)
+{
+#if defined(__GNUC__)
+    if (y < c->cy0 || y > c->cy1)
+        return;
+    __builtin_prefetch(rs_px(c->img, x, y), 1);
+    if (c->index)
+        __builtin_prefetch(c->index + (size_t)y * c->index_stride + (size_t)x, 1);
+#else
+    (void)c, (void)x, (void)y;
+#endif
+}
+
 #endif
