@@ -103,8 +103,8 @@ void d2_fill_rect(RsCanvas *c, int x0, int y0, int x1, int y1, const D2Fill *f)
 typedef struct Edge {
     double x0, y0;  /* upper end */
     double y1;      /* lower end's y (> y0) */
-    int row0;       /* aliased fill: first row at or below y0 (clamped to +-2^30) */
     double slope;   /* dx/dy */
+    int row0;       /* aliased fill: first row at or below y0 (clamped to +-2^30) */
     int fixed;      /* 1 if both ends are within FIX_LIMIT/2: the aliased fill steps
                        x in 32.32, else recomputes it every row */
     int dir;        /* +1 if the contour goes downwards here, -1 upwards */
@@ -115,6 +115,16 @@ typedef struct Cross {
     double x;
     int dir;
 } Cross;
+
+/* An active edge of the aliased fill. The list of them stays sorted by x
+ * from row to row, so re-sorting it is nearly free. */
+typedef struct Act {
+    int64_t fx;     /* x at the current row, 32.32 */
+    int64_t fdx;    /* step per row, for stepped edges */
+    const Edge *e;  /* NULL for stepped edges; else x is recomputed from it every row */
+    int end;        /* first row the edge no longer crosses */
+    int dir;        /* +1 if the contour goes downwards here, -1 upwards */
+} Act;
 
 #define FIX_LIMIT 1073741824.0 /* 2^30: |x| that 32.32 fixed point holds with room */
 #define FIX_ONE 4294967296.0
@@ -135,18 +145,17 @@ typedef struct Scan {
     int *act;       /* indices of active edges */
     int nact;
     Cross *cr;      /* crossings of one sub-scanline (anti-aliased fill) */
-    struct Act *live; /* active edges of the aliased fill, sorted by x */
+    Act *live;      /* active edges of the aliased fill, sorted by x */
     int nlive;
     int next_end;   /* aliased fill: first row at which a live edge ends */
     int far;        /* some edge is not stepped (an end beyond FIX_LIMIT/2) */
     double ymin, ymax, xmin, xmax;
-    void *heap;     /* one block holding e, act and cr when not on the stack */
+    void *heap;     /* one block holding e, cr, live and act when not on the stack */
     RsCtx *ctx;     /* re-sorting counts its moves as work here */
     int stopped;    /* a limit was reached while sorting a row */
 } Scan;
 
 enum { SCAN_STACK_EDGES = 64 };
-enum { ACT_BYTES = 32 }; /* sizeof(struct Act), below (checked there) */
 
 static void edge_add(Scan *s, const double *a, const double *b)
 {
@@ -235,7 +244,7 @@ static int scan_build(RsCtx *ctx, Scan *s, const double *xy, const int *counts, 
     if (d2_check_coords(ctx, xy, (int)total) != RS_OK)
         return RS_ERR;
     size_t n = (size_t)total + 1;
-    size_t each = 2 * sizeof(Edge) + sizeof(Cross) + ACT_BYTES + sizeof(int);
+    size_t each = 2 * sizeof(Edge) + sizeof(Cross) + sizeof(Act) + sizeof(int);
     size_t bytes = n * each;
     memset(s, 0, sizeof *s);
     s->ctx = ctx;
@@ -247,7 +256,7 @@ static int scan_build(RsCtx *ctx, Scan *s, const double *xy, const int *counts, 
     }
     s->e = (Edge *)mem;
     s->cr = (Cross *)(mem + n * 2 * sizeof(Edge));
-    s->live = (struct Act *)(mem + n * (2 * sizeof(Edge) + sizeof(Cross)));
+    s->live = (Act *)(mem + n * (2 * sizeof(Edge) + sizeof(Cross)));
     s->act = (int *)(mem + n * (each - sizeof(int)));
     scan_edges(s, xy, counts, ncont);
     if (s->ne > 64)
@@ -295,17 +304,6 @@ static int scan_cross(Scan *s, double y, int *next)
 
 /* {====== Aliased fill ======} */
 
-/* An active edge of the aliased fill. The list of them stays sorted by x
- * from row to row, so re-sorting it is nearly free. */
-typedef struct Act {
-    int64_t fx;     /* x at the current row, 32.32 */
-    int64_t fdx;    /* step per row, for stepped edges */
-    const Edge *e;  /* NULL for stepped edges; else x is recomputed from it every row */
-    int end;        /* first row the edge no longer crosses */
-    int dir;        /* +1 if the contour goes downwards here, -1 upwards */
-} Act;
-
-_Static_assert(sizeof(Act) == ACT_BYTES, "ACT_BYTES must be sizeof(Act)");
 
 /* x of edge e at row y in 32.32. */
 static int64_t edge_x_at(const Edge *e, int y)

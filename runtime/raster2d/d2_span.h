@@ -19,62 +19,91 @@
 #include <emmintrin.h>
 #endif
 
-/* n pixels of colour v at d. From 8 pixels on, the first and last 16 bytes
- * are stored unaligned and the middle in aligned 16-byte stores (the
- * overlaps rewrite the same colour: rows are 4-byte aligned, so every store
- * is in phase with the pixels). */
+/* n >= 1 pixels of colour v at d. Short runs are a few stores that may
+ * overlap (each in phase with the pixels, so overlaps rewrite the same
+ * colour), chosen by size instead of a loop whose exit the branch predictor
+ * misses on every span; long ones store the middle 16-byte aligned (rows are
+ * 4-byte aligned) between an unaligned head and tail. */
 static inline void d2_store_px(uint8_t *d, size_t n, uint32_t v)
 {
-    size_t i = 0;
+    uint8_t *e = d + 4 * n;
 #if defined(__SSE2__)
-    __m128i q = _mm_set1_epi32((int)v);
-    if (n >= 8 && !((uintptr_t)d & 3)) {
-        uint8_t *e = d + 4 * n;
-        uint8_t *p = (uint8_t *)(((uintptr_t)d + 16) & ~(uintptr_t)15);
-        _mm_storeu_si128((__m128i *)(void *)d, q);
-        for (; p + 32 <= e; p += 32) {
-            _mm_store_si128((__m128i *)(void *)p, q);
-            _mm_store_si128((__m128i *)(void *)(p + 16), q);
+    if (n >= 4) {
+        __m128i q = _mm_set1_epi32((int)v);
+        if (n <= 8) {
+            _mm_storeu_si128((__m128i *)(void *)d, q);
+            _mm_storeu_si128((__m128i *)(void *)(e - 16), q);
+            return;
         }
-        if (p + 16 <= e)
-            _mm_store_si128((__m128i *)(void *)p, q);
+        _mm_storeu_si128((__m128i *)(void *)d, q);
+        _mm_storeu_si128((__m128i *)(void *)(d + 16), q);
+        _mm_storeu_si128((__m128i *)(void *)(e - 32), q);
         _mm_storeu_si128((__m128i *)(void *)(e - 16), q);
+        if (n <= 16)
+            return;
+        uint8_t *p = d + 32;
+        if (!((uintptr_t)d & 3)) /* in phase: align the middle */
+            p = (uint8_t *)(((uintptr_t)d + 16) & ~(uintptr_t)15);
+        for (; p + 32 <= e - 16; p += 32) {
+            _mm_storeu_si128((__m128i *)(void *)p, q);
+            _mm_storeu_si128((__m128i *)(void *)(p + 16), q);
+        }
+        if (p + 16 <= e - 16)
+            _mm_storeu_si128((__m128i *)(void *)p, q);
         return;
     }
-    for (; i + 4 <= n; i += 4)
-        _mm_storeu_si128((__m128i *)(void *)(d + 4 * i), q);
 #else
-    uint64_t q = (uint64_t)v << 32 | v;
-    for (; i + 2 <= n; i += 2)
-        memcpy(d + 4 * i, &q, 8);
+    if (n >= 4) {
+        uint64_t w = (uint64_t)v << 32 | v;
+        for (size_t i = 0; i + 2 <= n; i += 2)
+            memcpy(d + 4 * i, &w, 8);
+        memcpy(e - 8, &w, 8);
+        return;
+    }
 #endif
-    for (; i < n; i++)
-        memcpy(d + 4 * i, &v, 4);
+    uint64_t q = (uint64_t)v << 32 | v;
+    if (n >= 2) {
+        memcpy(d, &q, 8);
+        memcpy(e - 8, &q, 8);
+    } else {
+        memcpy(d, &v, 4);
+    }
 }
 
-/* n bytes of value v at d (the index plane): wide stores, with the last
- * one overlapping the ones before instead of a byte loop. */
+/* n >= 1 bytes of value v at d (the index plane), the same way: a few
+ * overlapping stores by size, a loop of 16-byte stores for long runs. */
 static inline void d2_store_index(uint8_t *d, size_t n, uint8_t v)
 {
-    size_t i = 0;
+    uint8_t *e = d + n;
+    uint64_t q = 0x0101010101010101ull * v;
 #if defined(__SSE2__)
     if (n >= 16) {
-        __m128i q = _mm_set1_epi8((char)v);
-        for (; i + 16 <= n; i += 16)
-            _mm_storeu_si128((__m128i *)(void *)(d + i), q);
-        _mm_storeu_si128((__m128i *)(void *)(d + n - 16), q);
+        __m128i w = _mm_set1_epi8((char)v);
+        _mm_storeu_si128((__m128i *)(void *)(e - 16), w);
+        for (size_t i = 0; i + 16 <= n; i += 16)
+            _mm_storeu_si128((__m128i *)(void *)(d + i), w);
+        return;
+    }
+#else
+    if (n >= 16) {
+        for (size_t i = 0; i + 8 <= n; i += 8)
+            memcpy(d + i, &q, 8);
+        memcpy(e - 8, &q, 8);
         return;
     }
 #endif
-    uint64_t q = 0x0101010101010101ull * v;
     if (n >= 8) {
-        for (; i + 8 <= n; i += 8)
-            memcpy(d + i, &q, 8);
-        memcpy(d + n - 8, &q, 8);
-        return;
+        memcpy(d, &q, 8);
+        memcpy(e - 8, &q, 8);
+    } else if (n >= 4) {
+        uint32_t w = (uint32_t)q;
+        memcpy(d, &w, 4);
+        memcpy(e - 4, &w, 4);
+    } else {
+        d[0] = v;
+        d[n / 2] = v;
+        d[n - 1] = v;
     }
-    for (; i < n; i++)
-        d[i] = v;
 }
 
 /* Opaque COPY paint over pixels x0..x1 (x0 <= x1) of row y, already

@@ -3,6 +3,7 @@
  * the clipping algorithms and bad input. */
 #include "check.h"
 #include "raster2d/d2.h"
+#include "raster2d/d2_span.h"
 #include "image/doc.h"
 #include "codec/png_io.h"
 
@@ -502,6 +503,35 @@ static void test_poly_reference(RsCtx *ctx)
     img_doc_free(ctx, d);
 }
 
+/* The span stores pick their stores by length: every length 1..100 at
+ * every start 0..7 writes exactly pixels x0..x1 (RGBA and index), nothing
+ * either side. */
+static void test_span_stores(RsCtx *ctx)
+{
+    RsImage *img = rs_image_new(ctx, 120, 1, NULL);
+    uint8_t index[120];
+    RsPalette pal;
+    rs_palette_default(&pal);
+    RsCanvas c;
+    rs_canvas_init(&c, img, index, 120, &pal);
+    RsPaint p = rs_paint_index(&pal, 9, RS_OP_COPY);
+    static const uint8_t bg[4] = {1, 2, 3, 4};
+    int bad = 0;
+    for (int x0 = 0; x0 < 8; x0++)
+        for (int n = 1; n <= 100; n++) {
+            rs_image_fill(img, bg);
+            memset(index, 0x77, sizeof index);
+            d2_span_solid(&c, x0, x0 + n - 1, 0, &p);
+            for (int x = 0; x < 120; x++) {
+                int in = x >= x0 && x < x0 + n;
+                bad += memcmp(rs_px(img, x, 0), in ? p.rgba : bg, 4) != 0;
+                bad += index[x] != (in ? 9 : 0x77);
+            }
+        }
+    CHECK_INT(bad, 0);
+    rs_image_free(ctx, img);
+}
+
 /* Two canvases of 96x80 over their own RGBA and (with_index) index plane,
  * clipped alike, for drawing the same shapes two ways. */
 typedef struct Twin {
@@ -725,6 +755,7 @@ int main(void)
     test_sutherland_hodgman(&ctx);
     test_polygons(&ctx);
     test_poly_reference(&ctx);
+    test_span_stores(&ctx);
     test_solid_fast_paths(&ctx);
     test_seed_fills(&ctx);
     test_clip_rect_and_huge(&ctx);
