@@ -148,6 +148,7 @@ typedef struct Scan {
     Act *live;      /* active edges of the aliased fill, sorted by x */
     int nlive;
     int next_end;   /* aliased fill: first row at which a live edge ends */
+    int next_row;   /* aliased fill: row0 of the next edge to activate (INT_MAX: none) */
     int far;        /* some edge is not stepped (an end beyond FIX_LIMIT/2) */
     double ymin, ymax, xmin, xmax;
     void *heap;     /* one block holding e, cr, live and act when not on the stack */
@@ -376,23 +377,35 @@ static inline int live_row(Scan *s, int y, int last, int *next)
     Act *l = s->live;
     if (y >= s->next_end)
         live_drop(s, y);
-    int n = s->nlive;
+    int n = s->nlive, sorted = 1;
     if (s->far) {
         for (int i = 0; i < n; i++)
             l[i].fx = l[i].e ? edge_x_at(l[i].e, y) : l[i].fx + l[i].fdx;
-    } else {
-        for (int i = 0; i < n; i++)
-            l[i].fx += l[i].fdx;
+        sorted = 0;
+    } else { /* step, and see whether the order still holds (it mostly does) */
+        int64_t prev = INT64_MIN;
+        for (int i = 0; i < n; i++) {
+            int64_t x = l[i].fx + l[i].fdx;
+            l[i].fx = x;
+            sorted &= prev <= x;
+            prev = x;
+        }
     }
-    for (; *next < s->ne && s->e[*next].row0 <= y; (*next)++) { /* y0 <= y */
-        const Edge *e = &s->e[*next];
-        if (!(e->y1 > y))
-            continue; /* between two rows: covers no pixel centre */
-        act_start(&l[n], e, y, last);
-        s->next_end = l[n].end < s->next_end ? l[n].end : s->next_end;
-        n++;
+    if (y >= s->next_row) {
+        for (; *next < s->ne && s->e[*next].row0 <= y; (*next)++) { /* y0 <= y */
+            const Edge *e = &s->e[*next];
+            if (!(e->y1 > y))
+                continue; /* between two rows: covers no pixel centre */
+            act_start(&l[n], e, y, last);
+            s->next_end = l[n].end < s->next_end ? l[n].end : s->next_end;
+            n++;
+            sorted = 0;
+        }
+        s->next_row = *next < s->ne ? s->e[*next].row0 : INT_MAX;
     }
     s->nlive = n;
+    if (sorted) /* the sort would move nothing */
+        return n;
     return live_sort(s, n) == RS_OK ? n : -1;
 }
 
@@ -473,6 +486,7 @@ static int fill_rows(RsCtx *ctx, RsCanvas *c, Scan *s, int y0, int y1, D2Rule ru
     /* edges entirely above the first visible row never activate */
     while (next < s->ne && s->e[next].y1 <= y0)
         next++;
+    s->next_row = next < s->ne ? s->e[next].row0 : INT_MAX;
     for (int y = y0; y <= y1; y++) {
         int m = live_row(s, y, y1, &next);
         if (m < 0)
