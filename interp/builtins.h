@@ -142,6 +142,27 @@ extern const Builtin bi_grade_table[];   /* grade/gr_spec.c */
 extern const Builtin bi_color_table[];
 extern const BiConst bi_color_consts[];
 
+/* {====== Quick calls ======}
+ * A builtin may have a quick form for its common case. The evaluator tries
+ * it for a call with positional arguments only and no block: it gets the
+ * evaluated arguments and either does the whole call and returns its
+ * value, or returns val_undef() (no builtin returns it) having changed
+ * nothing, and the call goes through bi_call. A quick form raises no error, runs no script
+ * code, allocates nothing and has exactly the effects of the full call,
+ * the work it counts included. It runs without the call record and without
+ * bi_call's poll of the time limits, so it must be short and bounded (one
+ * pixel, not a fill); limits are still reached through the work it counts
+ * and the evaluator's steps. */
+typedef Value (*BiQuickFn)(Interp *I, const Value *args, int nargs);
+typedef struct BiQuick {
+    BiFn fn;               /* the builtin's full form (its table row's fn) */
+    BiQuickFn quick;
+} BiQuick;
+
+/* The quick form of b, or NULL (the tables are in each bi_*.c). */
+const BiQuick *bi_quick_of(const Builtin *b);
+extern const BiQuick bi_draw_quick[];
+
 /* {====== Transforms in effect (bi_xform.c) ======} */
 
 /* Does builtin b make a transform (translate, rotate, ...), so that a call
@@ -227,7 +248,12 @@ int *bi_scratch_ints(Interp *I, size_t n);
 TxtFonts *bi_fonts(Interp *I);
 
 /* BGI colours <-> colour values. */
-BgiColor bi_to_bgi(Color c);
+static inline BgiColor bi_to_bgi(Color c)
+{
+    if (c.index != COLOR_RGB)
+        return bgi_color_index(c.index);
+    return bgi_color_rgba(c.r, c.g, c.b, c.a);
+}
 Value bi_from_bgi(Interp *I, BgiColor c);
 
 /* Run the call's trailing block in the caller's scope. Returns the exit
