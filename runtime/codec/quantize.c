@@ -1089,22 +1089,11 @@ int qz_dither_parse(RsCtx *ctx, const char *name, QzDither *out)
 
 /* {====== Quality ======} */
 
-static bool qz_has_alpha(const RsImage *im)
-{
-    for (int y = 0; y < im->h; y++) {
-        const uint8_t *p = rs_px(im, 0, y);
-        for (int x = 0; x < im->w; x++)
-            if (p[4 * x + 3] != 255)
-                return true;
-    }
-    return false;
-}
-
 double qz_mse(const RsImage *a, const RsImage *b)
 {
     if (a->w != b->w || a->h != b->h)
         return -1;
-    int nc = qz_has_alpha(a) || qz_has_alpha(b) ? 4 : 3;
+    int nc = !rs_image_opaque(a) || !rs_image_opaque(b) ? 4 : 3;
     double sum = 0;
     for (int y = 0; y < a->h; y++) {
         const uint8_t *p = rs_px(a, 0, y), *q = rs_px(b, 0, y);
