@@ -8,7 +8,8 @@
 # site are missing).
 
 if(EMSCRIPTEN)
-  add_executable(gfxlab_web ${CMAKE_CURRENT_SOURCE_DIR}/wasm/gfx_web.c)
+  add_executable(gfxlab_web ${CMAKE_CURRENT_SOURCE_DIR}/wasm/gfx_web.c
+                            ${CMAKE_CURRENT_SOURCE_DIR}/wasm/memfile.c)
   target_compile_options(gfxlab_web PRIVATE ${GFX_WARN})
   target_link_libraries(gfxlab_web PRIVATE gfx_interp)
   set_target_properties(gfxlab_web PROPERTIES OUTPUT_NAME gfxlab

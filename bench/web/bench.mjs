@@ -55,7 +55,8 @@ async function browserRun(page) {
     if (st !== 'ok') {
         throw new Error(`browser: ${await page.textContent('#status')}`);
     }
-    return Number(await page.getAttribute('#status', 'data-total-ms'));
+    return {total: Number(await page.getAttribute('#status', 'data-total-ms')),
+            run: Number(await page.getAttribute('#status', 'data-run-ms'))};
 }
 
 const {server, port} = await serve({root: site, port: 0, log: false});
@@ -78,7 +79,7 @@ try {
                 `(${(bytes / 1e6).toFixed(2)} MB) transferred until the page is ready`);
     console.log(`playground vs native gfxlab, ${PAIRS} alternating pairs per example ` +
                 `(median of browser/native per pair)`);
-    console.log('example                      native ms  browser ms   ratio');
+    console.log('example                      native ms  browser ms  (in the run)   ratio');
     const ratios = [];
     for (const file of examples) {
         await page.selectOption('#examples', file);
@@ -86,15 +87,18 @@ try {
                                    file);
         native(file);
         await browserRun(page);
-        const n = [], b = [], r = [];
+        const n = [], b = [], w = [], r = [];
         for (let i = 0; i < PAIRS; i++) {
             n.push(native(file));
-            b.push(await browserRun(page));
+            const t = await browserRun(page);
+            b.push(t.total);
+            w.push(t.run);
             r.push(b[i] / n[i]);
         }
         ratios.push(median(r));
         console.log(`${file.padEnd(28)} ${median(n).toFixed(0).padStart(9)} ` +
-                    `${median(b).toFixed(0).padStart(11)} ${median(r).toFixed(2).padStart(7)}`);
+                    `${median(b).toFixed(0).padStart(11)} ${median(w).toFixed(0).padStart(13)} ` +
+                    `${median(r).toFixed(2).padStart(7)}`);
     }
     const geo = Math.exp(ratios.reduce((a, x) => a + Math.log(x), 0) / ratios.length);
     console.log(`median ratio ${median(ratios).toFixed(2)}, geometric mean ${geo.toFixed(2)}, ` +

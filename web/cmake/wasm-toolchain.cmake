@@ -28,3 +28,11 @@ set(CMAKE_C_LINKER_LAUNCHER env NODE_PATH=/usr/share/nodejs)
 # No window in a browser (gfxlab --window is SDL2's): emscripten's own SDL2
 # would be a port it downloads, so it is never looked for.
 set(CMAKE_DISABLE_FIND_PACKAGE_SDL2 TRUE)
+
+# WebAssembly features every current browser has: SIMD (128-bit vectors, so
+# the compiler vectorizes the pixel loops) and bulk memory (memcpy and
+# memset as single instructions instead of loops and calls out to
+# JavaScript). Integer and IEEE float vector operations give the same
+# results as scalar ones, and -ffp-contract=off (no fused multiply-add)
+# still holds, so the pixels stay the CLI's.
+set(CMAKE_C_FLAGS_INIT "-msimd128 -mbulk-memory")

@@ -78,9 +78,32 @@ function mkdirs(path) {
     }
 }
 
+// A file of the site fetched when a run first reads it. Emscripten's lazy
+// file copies what is read byte by byte through a getter, which for a font
+// read at every run of a text animation (750 KB, twice) is a good part of
+// the run: on first read its contents become one plain array, and reads
+// copy from it in one piece.
 function lazy(dir, name, url) {
     mkdirs(dir);
-    M.FS.createLazyFile(dir, name, url, true, false);
+    const node = M.FS.createLazyFile(dir, name, url, true, false);
+    node.stream_ops.read = (stream, buffer, offset, length, position) => {
+        M.FS.forceLoadFile(node);
+        let c = node.contents;
+        if (!(c instanceof Uint8Array)) {
+            // emscripten's LazyUint8Array: whole chunks from its getter
+            const plain = new Uint8Array(c.length), size = c.chunkSize;
+            for (let k = 0; k * size < plain.length; k++) {
+                plain.set(c.getter(k).subarray(0, plain.length - k * size), k * size);
+            }
+            node.contents = c = plain;
+        }
+        if (position >= c.length) {
+            return 0;
+        }
+        const n = Math.min(c.length - position, length);
+        buffer.set(c.subarray(position, position + n), offset);
+        return n;
+    };
 }
 
 function removeTree(path) {
