@@ -56,7 +56,8 @@ async function browserRun(page) {
         throw new Error(`browser: ${await page.textContent('#status')}`);
     }
     return {total: Number(await page.getAttribute('#status', 'data-total-ms')),
-            run: Number(await page.getAttribute('#status', 'data-run-ms'))};
+            run: Number(await page.getAttribute('#status', 'data-run-ms')),
+            read: Number(await page.getAttribute('#status', 'data-read-ms'))};
 }
 
 const {server, port} = await serve({root: site, port: 0, log: false});
@@ -79,7 +80,7 @@ try {
                 `(${(bytes / 1e6).toFixed(2)} MB) transferred until the page is ready`);
     console.log(`playground vs native gfxlab, ${PAIRS} alternating pairs per example ` +
                 `(median of browser/native per pair)`);
-    console.log('example                      native ms  browser ms  (in the run)   ratio');
+    console.log('example                      native ms  browser ms  (run  files)   ratio');
     const ratios = [];
     for (const file of examples) {
         await page.selectOption('#examples', file);
@@ -87,17 +88,19 @@ try {
                                    file);
         native(file);
         await browserRun(page);
-        const n = [], b = [], w = [], r = [];
+        const n = [], b = [], w = [], f = [], r = [];
         for (let i = 0; i < PAIRS; i++) {
             n.push(native(file));
             const t = await browserRun(page);
             b.push(t.total);
             w.push(t.run);
+            f.push(t.read);
             r.push(b[i] / n[i]);
         }
         ratios.push(median(r));
         console.log(`${file.padEnd(28)} ${median(n).toFixed(0).padStart(9)} ` +
-                    `${median(b).toFixed(0).padStart(11)} ${median(w).toFixed(0).padStart(13)} ` +
+                    `${median(b).toFixed(0).padStart(11)} ${median(w).toFixed(0).padStart(6)} ` +
+                    `${median(f).toFixed(0).padStart(6)} ` +
                     `${median(r).toFixed(2).padStart(7)}`);
     }
     const geo = Math.exp(ratios.reduce((a, x) => a + Math.log(x), 0) / ratios.length);

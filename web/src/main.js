@@ -239,7 +239,9 @@ function finishRun(r) {
     finishOutcome(r);
     // for the tests and the benchmark: the run's time in the worker, and
     // from Run to the picture on the page
+    // and the worker's time reading and decoding the files the run wrote
     $('status').dataset.runMs = r.ms === undefined ? '' : r.ms.toFixed(1);
+    $('status').dataset.readMs = r.readMs === undefined ? '' : r.readMs.toFixed(1);
     $('status').dataset.totalMs = (performance.now() - state.startedAt).toFixed(1);
     $('status').dataset.runs = String(Number($('status').dataset.runs || 0) + 1);
 }

@@ -282,8 +282,10 @@ function run(m) {
     flushStream();
     const c = capture;
     capture = null;
+    const t1 = performance.now();
     const {outputs, transfer} = collectOutputs();
-    self.postMessage({type: 'done', id: m.id, name, rc, ms, outputs,
+    const readMs = performance.now() - t1;
+    self.postMessage({type: 'done', id: m.id, name, rc, ms, readMs, outputs,
                       stdout: c.out.text, stderr: c.err.text,
                       dropped: c.out.dropped + c.err.dropped}, transfer);
 }
