@@ -16,7 +16,9 @@ if(EMSCRIPTEN)
                         RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/module)
   set(GFX_WEB_EXPORTS _malloc _free _gfx_web_main _gfx_web_open _gfx_web_error _gfx_web_width
       _gfx_web_height _gfx_web_frames _gfx_web_loop _gfx_web_delay _gfx_web_pixels
-      _gfx_web_close _gfx_web_write_png)
+      _gfx_web_close _gfx_web_write_png _gfx_web_gif_open _gfx_web_gif_next _gfx_web_gif_error
+      _gfx_web_gif_width _gfx_web_gif_height _gfx_web_gif_loop _gfx_web_gif_pixels
+      _gfx_web_gif_delay _gfx_web_gif_close)
   list(JOIN GFX_WEB_EXPORTS "," GFX_WEB_EXPORTS)
   target_link_options(gfxlab_web PRIVATE
     -sMODULARIZE=1 -sEXPORT_NAME=createGfxlab -sENVIRONMENT=worker

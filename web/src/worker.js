@@ -189,6 +189,36 @@ function decode(path) {
     });
 }
 
+// A GIF's frames, read out one by one as the runtime's reader decodes them
+// (bytes: the file): {w, h, loop, frames: [{rgba, delay}]} or {error}.
+function decodeGif(path, bytes) {
+    const data = M._malloc(Math.max(bytes.length, 1));
+    if (!data) {
+        return {error: 'out of memory'};
+    }
+    M.HEAPU8.set(bytes, data);
+    const g = withStrings([path], (ptrs) => M._gfx_web_gif_open(ptrs[0], data, bytes.length));
+    if (!g) {
+        return {error: 'out of memory'};
+    }
+    try {
+        const frames = [];
+        let rc;
+        while ((rc = M._gfx_web_gif_next(g)) === 1) {
+            const n = M._gfx_web_gif_width(g) * M._gfx_web_gif_height(g) * 4;
+            const px = M._gfx_web_gif_pixels(g) >>> 0;
+            frames.push({rgba: M.HEAPU8.slice(px, px + n).buffer, delay: M._gfx_web_gif_delay(g)});
+        }
+        if (rc < 0) {
+            return {error: M.UTF8ToString(M._gfx_web_gif_error(g))};
+        }
+        return {w: M._gfx_web_gif_width(g), h: M._gfx_web_gif_height(g),
+                loop: M._gfx_web_gif_loop(g), frames};
+    } finally {
+        M._gfx_web_gif_close(g);
+    }
+}
+
 // {====== Messages ======}
 
 async function init(m) {
@@ -244,7 +274,8 @@ function collectOutputs() {
         const o = {name, bytes: bytes.buffer};
         transfer.push(o.bytes);
         if (/\.(png|gif|jpe?g)$/i.test(name)) {
-            const pic = decode(path);
+            const gif = /^GIF8[79]a$/.test(String.fromCharCode(...bytes.subarray(0, 6)));
+            const pic = gif ? decodeGif(path, bytes) : decode(path);
             Object.assign(o, pic);
             for (const f of pic.frames || []) {
                 transfer.push(f.rgba);

@@ -6,8 +6,10 @@
 #include "codec/png_io.h"
 #include "core/rs.h"
 
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/stat.h>
 
 #ifdef __EMSCRIPTEN__
@@ -75,6 +77,75 @@ WEB_EXPORT void gfx_web_close(WebPicture *p)
         return;
     img_anim_free(&p->ctx, p->anim);
     free(p);
+}
+
+/* A GIF read frame by frame, with the context and the file's bytes. */
+struct WebGif {
+    RsCtx ctx;
+    char *name;            /* the file's name, for messages */
+    uint8_t *data;
+    ImgGifReader *r;       /* NULL when opening failed */
+    const RsImage *screen; /* the last decoded frame, owned by r */
+    int delay;             /* its delay */
+    bool failed;           /* an error is in ctx.err */
+};
+
+WEB_EXPORT WebGif *gfx_web_gif_open(const char *name, uint8_t *data, int n)
+{
+    WebGif *g = calloc(1, sizeof *g);
+    char *nm = strdup(name);
+    if (!g || !nm) {
+        free(g);
+        free(nm);
+        free(data);
+        return NULL;
+    }
+    rs_ctx_init(&g->ctx);
+    g->name = nm;
+    g->data = data;
+    g->r = img_gif_open(&g->ctx, data, n > 0 ? (size_t)n : 0, nm, NULL);
+    g->failed = !g->r;
+    return g;
+}
+
+WEB_EXPORT int gfx_web_gif_next(WebGif *g)
+{
+    if (g->failed)
+        return -1;
+    int rc = img_gif_next(&g->ctx, g->r, &g->screen, &g->delay);
+    if (rc == 1 && g->screen->stride != (size_t)g->screen->w * 4) /* not from this reader */
+        rc = rs_fail(&g->ctx, "the GIF reader's screen is not packed");
+    if (rc < 0)
+        g->failed = true;
+    return rc == 1 ? 1 : rc == 0 ? 0 : -1;
+}
+
+WEB_EXPORT const char *gfx_web_gif_error(const WebGif *g)
+{
+    return g->failed ? g->ctx.err : NULL;
+}
+
+WEB_EXPORT int gfx_web_gif_width(const WebGif *g) { return g->screen ? g->screen->w : 0; }
+WEB_EXPORT int gfx_web_gif_height(const WebGif *g) { return g->screen ? g->screen->h : 0; }
+WEB_EXPORT const uint8_t *gfx_web_gif_pixels(const WebGif *g) { return g->screen->px; }
+WEB_EXPORT int gfx_web_gif_delay(const WebGif *g) { return g->delay; }
+
+WEB_EXPORT int gfx_web_gif_loop(const WebGif *g)
+{
+    int w, h, loop = -1;
+    if (g->r)
+        img_gif_info(g->r, &w, &h, &loop);
+    return loop;
+}
+
+WEB_EXPORT void gfx_web_gif_close(WebGif *g)
+{
+    if (!g)
+        return;
+    img_gif_close(&g->ctx, g->r);
+    free(g->data);
+    free(g->name);
+    free(g);
 }
 
 WEB_EXPORT int gfx_web_write_png(const char *path, uint8_t *rgba, int w, int h, char *err,

@@ -49,6 +49,37 @@ const uint8_t *gfx_web_pixels(const WebPicture *p, int k);
 /* Free a picture; NULL is allowed. */
 void gfx_web_close(WebPicture *p);
 
+/* A GIF decoded frame by frame: each frame's screen is read out before the
+ * next one is decoded, so no frame is kept or copied inside the module (the
+ * page keeps its own copy of every frame). The pixels are those of
+ * gfx_web_open's frames, and its messages name the file as name.
+ * gfx_web_gif_open takes ownership of data (n bytes from malloc), freed by
+ * gfx_web_gif_close with the reader; name is copied. */
+typedef struct WebGif WebGif;
+
+/* Start reading; NULL only when out of memory (check gfx_web_gif_error). */
+WebGif *gfx_web_gif_open(const char *name, uint8_t *data, int n);
+
+/* Decode the next frame: 1 (its pixels and delay below), 0 after the last
+ * one, -1 on failure (the reason from gfx_web_gif_error). */
+int gfx_web_gif_next(WebGif *g);
+
+/* Why opening or decoding failed, or NULL. */
+const char *gfx_web_gif_error(const WebGif *g);
+
+/* The screen size and the loop count (valid once a frame is decoded). */
+int gfx_web_gif_width(const WebGif *g);
+int gfx_web_gif_height(const WebGif *g);
+int gfx_web_gif_loop(const WebGif *g);
+
+/* The last decoded frame: w*h*4 bytes of straight-alpha RGBA, valid until
+ * the next gfx_web_gif_next, and its delay in 1/100 s. */
+const uint8_t *gfx_web_gif_pixels(const WebGif *g);
+int gfx_web_gif_delay(const WebGif *g);
+
+/* Free a reader and its data; NULL is allowed. */
+void gfx_web_gif_close(WebGif *g);
+
 /* Write w x h straight-alpha RGBA as a PNG at path. 0, or -1 with the
  * reason in err (cap bytes). */
 int gfx_web_write_png(const char *path, uint8_t *rgba, int w, int h, char *err, int cap);
