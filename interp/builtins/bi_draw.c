@@ -39,13 +39,6 @@ static void check(Interp *I, int rc)
         interp_rs_fail(I, rc);
 }
 
-BgiColor bi_to_bgi(Color c)
-{
-    if (c.index != COLOR_RGB)
-        return bgi_color_index(c.index);
-    return bgi_color_rgba(c.r, c.g, c.b, c.a);
-}
-
 Value bi_from_bgi(Interp *I, BgiColor c)
 {
     if (c.index >= 0) {
@@ -500,6 +493,28 @@ static Value bi_putpixel(Interp *I, BiArgs *a)
     return val_nil();
 }
 
+/* putpixel's quick form (builtins.h): whole coordinates that bi_int takes
+ * as they are, the colour given as a colour or left out, a document to draw
+ * on, no 3D transform in effect, and a pixel that cannot reach a limit
+ * (bi_putpixel's path raises the limit at the call). */
+static Value quick_putpixel(Interp *I, const Value *args, int nargs)
+{
+    const ImgDoc *d = I->doc;
+    if (nargs < 2 || nargs > 3 || !d || I->gs.xf3_at || args[0].type != VAL_NUM || args[1].type != VAL_NUM ||
+        (nargs == 3 && args[2].type != VAL_COLOR))
+        return val_undef();
+    double x = args[0].as.num, y = args[1].as.num;
+    if (!(x >= -1e9 && x <= 1e9 && y >= -1e9 && y <= 1e9) || x != (double)(int)x ||
+        y != (double)(int)y)
+        return val_undef();
+    if (d->ctx && (d->ctx->stopped || d->ctx->pending + 1 >= RS_TICK_QUANTUM))
+        return val_undef();
+    BgiColor c = nargs == 3 ? bi_to_bgi(args[2].as.color) : I->gs.bgi.color;
+    I->touched = true; /* as interp_doc does */
+    bgi_putpixel(&I->rs, bgs_raw(I), I->doc, (int)x, (int)y, c);
+    return val_nil();
+}
+
 static Value bi_getpixel(Interp *I, BiArgs *a)
 {
     ImgDoc *d = interp_doc(I);
@@ -928,6 +943,11 @@ static Value bi_imagesize(Interp *I, BiArgs *a)
 }
 
 /* {====== Tables ======} */
+
+const BiQuick bi_draw_quick[] = {
+    {bi_putpixel, quick_putpixel},
+    {NULL, NULL},
+};
 
 const Builtin bi_draw_table[] = {
     {"initgraph", bi_initgraph, "driver:any?, mode:any?, path:str?",

@@ -7,6 +7,7 @@
 
 #include "image/blend.h"
 #include "eval.h"
+#include "resolve.h"
 #include "codec/load.h"
 #include "image/resample.h"
 #include "image/select.h"
@@ -345,10 +346,12 @@ static uint64_t image_hash(const RsImage *im)
 
 /* Pixels that an operation changed lose their palette index, so that
  * setpalette does not paint them back. */
-static void drop_changed_index(const ImgDoc *d, ImgLayer *l, const RsImage *before)
+static void drop_changed_index(Interp *I, const ImgDoc *d, ImgLayer *l, const RsImage *before)
 {
-    if (!l->index)
+    if (!l->index && l->index_fill == RS_NOINDEX)
         return;
+    if (img_layer_index(&I->rs, d, l) != RS_OK)
+        interp_rs_fail(I, RS_ERR);
     for (int y = 0; y < d->h; y++) {
         const uint8_t *p = rs_px(l->img, 0, y), *q = rs_px(before, 0, y);
         uint8_t *ix = l->index + (size_t)y * (size_t)d->w;
@@ -391,7 +394,9 @@ static bool fade_possible(const Interp *I)
 static bool has_index(const ImgDoc *d, const ImgLayer *l)
 {
     size_t n = (size_t)d->w * (size_t)d->h;
-    for (size_t i = 0; l->index && i < n; i++)
+    if (!l->index)
+        return l->index_fill != RS_NOINDEX;
+    for (size_t i = 0; i < n; i++)
         if (l->index[i] != RS_NOINDEX)
             return true;
     return false;
@@ -417,7 +422,7 @@ static void run_layer(Interp *I, ImgOpFn op, const void *ud, bool boxed)
     }
     int rc = run_op(&I->rs, l->img, sel, op, ud, boxed);
     if (st->fade_before)
-        drop_changed_index(d, l, st->fade_before);
+        drop_changed_index(I, d, l, st->fade_before);
     if (rc != RS_OK || !fade) {
         fade_clear(I, st);
         if (rc != RS_OK)
@@ -484,13 +489,9 @@ static Value bi_load(Interp *I, BiArgs *a)
     int frame = a->given[1] ? bi_int(I, a, 1) : 0;
     if (frame < 0)
         bi_arg_error(I, a, 1, "frame must not be negative, got %d", frame);
-    size_t n;
-    unsigned char *data = bi_read_arg(I, a, 0, IMG_LOAD_MAX_FILE, "load", &n);
-    const char *path = bi_str(a, 0);
+    const char *path = bi_path_arg(I, a, 0, "load");
     ImgLoadOpts o = load_opts(I);
-    RsImage *im = frame ? img_load_frame_mem(&I->rs, data, n, path, frame, NULL, &o)
-                        : img_load_mem(&I->rs, data, n, path, &o);
-    rs_free(&I->rs, data);
+    RsImage *im = img_load_path(&I->rs, path, frame, NULL, &o); /* a PNG is streamed */
     if (!im)
         bi_io_fail(I, a->call);
     return img_value(I, im);
@@ -553,11 +554,11 @@ static ImgRect image_place(Interp *I, BiArgs *a, int iw, int ih, ImgBox b)
 {
     double sx, sy, tx, ty;
     image_xform(I, &sx, &sy, &tx, &ty);
-    ImgDoc *d = I->doc;
+    int dw = I->doc ? I->doc->w : I->doc_w, dh = I->doc ? I->doc->h : I->doc_h;
     bool fit = a->given[5];
     if (fit && !b.w && !b.h) {            /* fit into the canvas from (x, y) */
-        b.w = (d->w - tx) / sx - b.x;
-        b.h = (d->h - ty) / sy - b.y;
+        b.w = (dw - tx) / sx - b.x;
+        b.h = (dh - ty) / sy - b.y;
     }
     if (!fit) {
         double k = a->given[7] ? img_num_in(I, a, 7, 1e-6, 1e6) : 1;
@@ -597,11 +598,59 @@ static double coord_arg(Interp *I, BiArgs *a, int i)
     return v;
 }
 
+/* Is argument i an image value nobody else holds: a load() call written as
+ * the argument itself? (A variable, a list or a function may keep any
+ * other value.) */
+static bool fresh_image_arg(const BiArgs *a, int i)
+{
+    const Ast *n = a->node[i];
+    if (n && n->kind == AST_NAMED)
+        n = n->a;
+    if (!n || n->kind != AST_CALL || n->a->kind != AST_IDENT || n->a->scope != SC_BUILTIN)
+        return false;
+    const Builtin *b = n->a->ref;
+    return b && strcmp(b->name, "load") == 0;
+}
+
+/* Drawing bim at r would replace every pixel of the current layer with
+ * bim's (the canvas's size at its origin, every pixel opaque, a pixel
+ * layer): let the layer take bim's pixels instead of copying them, or make
+ * the document from them when it does not exist yet, so that the photo is
+ * not in memory twice. Only for a value nobody else holds (the caller
+ * checks): it keeps a 1x1 transparent image. False: draw as usual. */
+static bool adopt_image(Interp *I, BgiImage *bim, ImgRect r)
+{
+    RsImage *px = bim->rgba;
+    int dw = I->doc ? I->doc->w : I->doc_w, dh = I->doc ? I->doc->h : I->doc_h;
+    if (r.x != 0 || r.y != 0 || r.w != bim->w || r.h != bim->h || bim->w != dw ||
+        bim->h != dh || bim->index || !px->owns || px->stride != (size_t)px->w * 4 ||
+        (I->doc && !I->doc->layers[I->doc->current]->img) || !rs_image_opaque(px))
+        return false;
+    ImgDoc *d = I->doc ? img_doc(I) : NULL; /* may raise: before anything is allocated */
+    RsImage *stub = rs_image_new(&I->rs, 1, 1, NULL);
+    if (!stub)
+        return false;
+    if (!d && !(d = img_doc_adopt(&I->rs, px))) {
+        rs_image_free(&I->rs, stub);
+        return false;
+    }
+    /* the pixels change owner: the document's now, never both */
+    bim->rgba = stub;
+    bim->w = bim->h = 1;
+    if (I->doc) {
+        img_layer_adopt(&I->rs, d, d->layers[d->current], px);
+        return true;
+    }
+    I->doc = d; /* what interp_doc would make, with the photo drawn over it */
+    I->touched = true;
+    img_doc(I);
+    return true;
+}
+
 /* image(img, x, y, w, h, fit:, anchor:, scale:, filter:) */
 static Value bi_image(Interp *I, BiArgs *a)
 {
     BgiImage *bim = bi_image_arg(I, a, 0);
-    ImgDoc *d = img_doc(I);
     ImgBox b = {coord_arg(I, a, 1), coord_arg(I, a, 2), 0, 0};
     for (int i = 3; i <= 4; i++)
         if (a->given[i]) {
@@ -618,6 +667,9 @@ static Value bi_image(Interp *I, BiArgs *a)
                                         "\"nearest\", \"bilinear\", \"bicubic\" or \"lanczos\"")
                            : IMG_RS_BILINEAR;
     ImgRect r = image_place(I, a, bim->w, bim->h, b);
+    if (fresh_image_arg(a, 0) && adopt_image(I, bim, r))
+        return val_nil();
+    ImgDoc *d = img_doc(I);
     RsCanvas c;
     img_doc_canvas(d, &c);
     int rc = img_draw(&I->rs, &c, bim->rgba, r, (ImgResample)filt);
@@ -893,6 +945,8 @@ Value bi_img_copy(Interp *I, BiArgs *a)
         return val_nil();
     ImgDoc *d = I->doc;
     const RsImage *sel = I->img->sel;
+    if (img_layer_index(&I->rs, d, dst) != RS_OK || img_layer_index(&I->rs, d, src) != RS_OK)
+        interp_rs_fail(I, RS_ERR);
     RsImage *before = sel ? rs_image_clone(&I->rs, dst->img) : NULL;
     if (sel && !before)
         interp_rs_fail(I, RS_ERR);
