@@ -78,9 +78,32 @@ function mkdirs(path) {
     }
 }
 
+// A file of the site fetched when a run first reads it. Emscripten's lazy
+// file copies what is read byte by byte through a getter, which for a font
+// read at every run of a text animation (750 KB, twice) is a good part of
+// the run: on first read its contents become one plain array, and reads
+// copy from it in one piece.
 function lazy(dir, name, url) {
     mkdirs(dir);
-    M.FS.createLazyFile(dir, name, url, true, false);
+    const node = M.FS.createLazyFile(dir, name, url, true, false);
+    node.stream_ops.read = (stream, buffer, offset, length, position) => {
+        M.FS.forceLoadFile(node);
+        let c = node.contents;
+        if (!(c instanceof Uint8Array)) {
+            // emscripten's LazyUint8Array: whole chunks from its getter
+            const plain = new Uint8Array(c.length), size = c.chunkSize;
+            for (let k = 0; k * size < plain.length; k++) {
+                plain.set(c.getter(k).subarray(0, plain.length - k * size), k * size);
+            }
+            node.contents = c = plain;
+        }
+        if (position >= c.length) {
+            return 0;
+        }
+        const n = Math.min(c.length - position, length);
+        buffer.set(c.subarray(position, position + n), offset);
+        return n;
+    };
 }
 
 function removeTree(path) {
@@ -166,6 +189,36 @@ function decode(path) {
     });
 }
 
+// A GIF's frames, read out one by one as the runtime's reader decodes them
+// (bytes: the file): {w, h, loop, frames: [{rgba, delay}]} or {error}.
+function decodeGif(path, bytes) {
+    const data = M._malloc(Math.max(bytes.length, 1));
+    if (!data) {
+        return {error: 'out of memory'};
+    }
+    M.HEAPU8.set(bytes, data);
+    const g = withStrings([path], (ptrs) => M._gfx_web_gif_open(ptrs[0], data, bytes.length));
+    if (!g) {
+        return {error: 'out of memory'};
+    }
+    try {
+        const frames = [];
+        let rc;
+        while ((rc = M._gfx_web_gif_next(g)) === 1) {
+            const n = M._gfx_web_gif_width(g) * M._gfx_web_gif_height(g) * 4;
+            const px = M._gfx_web_gif_pixels(g) >>> 0;
+            frames.push({rgba: M.HEAPU8.slice(px, px + n).buffer, delay: M._gfx_web_gif_delay(g)});
+        }
+        if (rc < 0) {
+            return {error: M.UTF8ToString(M._gfx_web_gif_error(g))};
+        }
+        return {w: M._gfx_web_gif_width(g), h: M._gfx_web_gif_height(g),
+                loop: M._gfx_web_gif_loop(g), frames};
+    } finally {
+        M._gfx_web_gif_close(g);
+    }
+}
+
 // {====== Messages ======}
 
 async function init(m) {
@@ -221,7 +274,8 @@ function collectOutputs() {
         const o = {name, bytes: bytes.buffer};
         transfer.push(o.bytes);
         if (/\.(png|gif|jpe?g)$/i.test(name)) {
-            const pic = decode(path);
+            const gif = /^GIF8[79]a$/.test(String.fromCharCode(...bytes.subarray(0, 6)));
+            const pic = gif ? decodeGif(path, bytes) : decode(path);
             Object.assign(o, pic);
             for (const f of pic.frames || []) {
                 transfer.push(f.rgba);
@@ -259,8 +313,10 @@ function run(m) {
     flushStream();
     const c = capture;
     capture = null;
+    const t1 = performance.now();
     const {outputs, transfer} = collectOutputs();
-    self.postMessage({type: 'done', id: m.id, name, rc, ms, outputs,
+    const readMs = performance.now() - t1;
+    self.postMessage({type: 'done', id: m.id, name, rc, ms, readMs, outputs,
                       stdout: c.out.text, stderr: c.err.text,
                       dropped: c.out.dropped + c.err.dropped}, transfer);
 }
