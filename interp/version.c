@@ -34,6 +34,7 @@ static void write_lib(FILE *f, const RsLibVersion *v)
 static int interp_libs(RsLibVersion *out)
 {
     int n = 0;
+    (void)out; /* a build with neither (the browser's) lists none */
 #ifdef GFX_HAVE_EDITLINE
     out[n].name = "libedit";
     snprintf(out[n].built, sizeof out[n].built, "API %d.%d", LIBEDIT_MAJOR, LIBEDIT_MINOR);
