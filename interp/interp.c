@@ -42,7 +42,7 @@ void *interp_alloc(Interp *I, void *p, size_t osize, size_t nsize)
     return q;
 }
 
-_Noreturn static void memory_limit(Interp *I)
+_Noreturn void interp_memory_limit(Interp *I)
 {
     interp_limit(I, RS_LIMIT_MEMORY, NULL, "out of memory: the script needs more than the %zu "
                  "MiB limit (raise it with --max-memory)", I->lim.max_memory >> 20);
@@ -51,7 +51,7 @@ _Noreturn static void memory_limit(Interp *I)
 _Noreturn static void out_of_memory(Interp *I, size_t n)
 {
     if (I->mem_used + n > I->lim.max_memory)
-        memory_limit(I);
+        interp_memory_limit(I);
     interp_raise(I, 70, NULL, "out of memory");
 }
 
@@ -396,7 +396,7 @@ _Noreturn static void raise_stop(Interp *I)
                      "--max-cpu)", I->lim.max_cpu, I->lim.max_cpu == 1 ? "" : "s");
     case RS_LIMIT_NONE: /* stopped by the hook, or out of memory part way (a canvas) */
         if (I->mem_refused && strstr(c->err, "out of memory"))
-            memory_limit(I);
+            interp_memory_limit(I);
         interp_raise(I, 70, NULL, "%s", c->err[0] ? c->err : "stopped");
     default: /* a limit the runtime words itself (output files, ...) */
         interp_limit(I, c->limit, NULL, "%s%s%s", I->cur_bi ? I->cur_bi->name : "",
@@ -412,7 +412,7 @@ void interp_rs_fail(Interp *I, int rc)
         interp_limit(I, I->rs.limit, NULL, "%s%s%s", I->cur_bi ? I->cur_bi->name : "",
                      I->cur_bi ? ": " : "", I->rs.err);
     if (I->mem_refused && strstr(I->rs.err, "out of memory"))
-        memory_limit(I);
+        interp_memory_limit(I);
     if (I->cur_bi)
         interp_raise(I, 70, NULL, "%s: %s", I->cur_bi->name, I->rs.err);
     interp_raise(I, 70, NULL, "%s", I->rs.err);

@@ -254,6 +254,10 @@ _Noreturn void interp_limit(Interp *I, RsLimit which, const Ast *at, const char 
 #endif
     ;
 
+/* The memory limit reached: "out of memory: the script needs more than the
+ * N MiB limit (raise it with --max-memory)", at the current call. */
+_Noreturn void interp_memory_limit(Interp *I);
+
 /* The limits a run gets from `given` (NULL: all defaults): the defaults
  * filled in and the hard maxima applied. */
 void interp_limits_in_force(const Limits *given, Limits *out);

@@ -126,6 +126,10 @@ static Value bi_canvas(Interp *I, BiArgs *a)
                      "of pixels", w, h, I->lim.max_pixel_bytes >> 20);
     img_doc_free(&I->rs, I->doc);
     I->doc = NULL;
+    /* made later, but refused here when its pixels cannot fit the memory
+     * limit: the error belongs to this call, not to the first drawing */
+    if ((double)w * h * 4 > (double)(I->lim.max_memory - I->mem_used))
+        interp_memory_limit(I);
     I->doc_w = w;
     I->doc_h = h;
     I->canvas_made = true;
