@@ -170,21 +170,34 @@ typedef struct PngSrc {
 
 static void pl_fail_own(png_structp png, PngSrc *s, const char *reason);
 
-/* The next bytes of a file into the buffer; fails when the file ends before
- * its size (it changed while being read). */
+/* want bytes of fd into buf; false, with the reason in *why, when reading
+ * fails or the file ends first (it changed while being read). */
+static bool read_exactly(int fd, uint8_t *buf, size_t want, const char **why)
+{
+    for (size_t n = 0; n < want;) {
+        ssize_t r = read(fd, buf + n, want - n);
+        if (r < 0 && errno == EINTR)
+            continue;
+        if (r <= 0) {
+            *why = r < 0 ? strerror(errno) : "the file changed while being read";
+            return false;
+        }
+        n += (size_t)r;
+    }
+    return true;
+}
+
+/* The next bytes of a file into the buffer. */
 static void pl_refill(png_structp png, PngSrc *s)
 {
     size_t want = s->left < PL_BUF ? s->left : PL_BUF;
-    ssize_t r;
-    do
-        r = read(s->fd, s->buf, want);
-    while (r < 0 && errno == EINTR);
-    if (r <= 0)
-        pl_fail_own(png, s, r < 0 ? strerror(errno) : "the file changed while being read");
+    const char *why;
+    if (!read_exactly(s->fd, s->buf, want, &why))
+        pl_fail_own(png, s, why);
     s->p = s->buf;
-    s->n = (size_t)r;
+    s->n = want;
     s->pos = 0;
-    s->left -= (size_t)r;
+    s->left -= want;
 }
 
 /* libpng's reads; the bytes read count as work, so that a file of many
@@ -1065,16 +1078,11 @@ static uint8_t *read_rest(RsCtx *ctx, int fd, const char *path, const uint8_t *h
         return NULL;
     }
     memcpy(all, head, n);
-    while (n < size) {
-        ssize_t r = read(fd, all + n, size - n);
-        if (r < 0 && errno == EINTR)
-            continue;
-        if (r <= 0) {
-            lfail(ctx, path, "%s", r < 0 ? strerror(errno) : "the file changed while being read");
-            rs_free(ctx, all);
-            return NULL;
-        }
-        n += (size_t)r;
+    const char *why;
+    if (!read_exactly(fd, all + n, size - n, &why)) {
+        lfail(ctx, path, "%s", why);
+        rs_free(ctx, all);
+        return NULL;
     }
     return all;
 }
@@ -1121,15 +1129,10 @@ RsImage *img_load_path(RsCtx *ctx, const char *path, int k, int *delay_cs,
     } else if (!(buf = rs_malloc(ctx, PL_BUF))) {
         lfail(ctx, path, "out of memory");
     } else {
-        size_t size = (size_t)st.st_size, want = size < PL_BUF ? size : PL_BUF, n = 0;
-        ssize_t r = 1;
-        while (n < want && (r = read(fd, buf + n, want - n)) != 0)
-            if (r > 0)
-                n += (size_t)r;
-            else if (errno != EINTR)
-                break;
-        if (n < want)
-            lfail(ctx, path, "%s", r < 0 ? strerror(errno) : "the file changed while being read");
+        size_t size = (size_t)st.st_size, n = size < PL_BUF ? size : PL_BUF;
+        const char *why;
+        if (!read_exactly(fd, buf, n, &why))
+            lfail(ctx, path, "%s", why);
         else
             im = load_opened(ctx, fd, path, buf, n, size, k, delay_cs, opts);
     }
