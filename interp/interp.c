@@ -668,6 +668,12 @@ ImgDoc *interp_doc(Interp *I)
     return I->doc;
 }
 
+void interp_doc_size(const Interp *I, int *w, int *h)
+{
+    *w = I->doc ? I->doc->w : I->doc_w;
+    *h = I->doc ? I->doc->h : I->doc_h;
+}
+
 ImgDoc *interp_doc_peek(Interp *I)
 {
     if (!I->doc && I->canvas_made)

@@ -370,6 +370,8 @@ ImgDoc *interp_doc(Interp *I);
  * has used yet is made now, without raising. NULL when there is none (or no
  * memory for it). */
 ImgDoc *interp_doc_peek(Interp *I);
+/* The canvas's size: the document's, or the size it will be made at. */
+void interp_doc_size(const Interp *I, int *w, int *h);
 
 /* A canvas on the current layer. */
 void interp_canvas(Interp *I, RsCanvas *c);

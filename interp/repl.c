@@ -348,8 +348,9 @@ static void cmd_size(Repl *R, char *args)
     Interp *I = *R->pI;
     if (!*args) {
         const PvTerm *t = &R->view.term;
-        printf("canvas %dx%d; pictures in the terminal: %s (%s), %dx%d cells\n",
-               I->doc ? I->doc->w : I->doc_w, I->doc ? I->doc->h : I->doc_h,
+        int w, h;
+        interp_doc_size(I, &w, &h);
+        printf("canvas %dx%d; pictures in the terminal: %s (%s), %dx%d cells\n", w, h,
                pv_proto_name(t->proto), t->how, t->cols, t->rows);
         return;
     }

@@ -852,8 +852,7 @@ void bi_3d_viewport(Interp *I, const M3Scene *sc, int *x, int *y, int *w, int *h
         return;
     }
     *x = *y = 0;
-    *w = I->doc ? I->doc->w : I->doc_w;
-    *h = I->doc ? I->doc->h : I->doc_h;
+    interp_doc_size(I, w, h);
 }
 
 static Value bi_render(Interp *I, BiArgs *a)

@@ -554,7 +554,8 @@ static ImgRect image_place(Interp *I, BiArgs *a, int iw, int ih, ImgBox b)
 {
     double sx, sy, tx, ty;
     image_xform(I, &sx, &sy, &tx, &ty);
-    int dw = I->doc ? I->doc->w : I->doc_w, dh = I->doc ? I->doc->h : I->doc_h;
+    int dw, dh;
+    interp_doc_size(I, &dw, &dh);
     bool fit = a->given[5];
     if (fit && !b.w && !b.h) {            /* fit into the canvas from (x, y) */
         b.w = (dw - tx) / sx - b.x;
@@ -621,7 +622,8 @@ static bool fresh_image_arg(const BiArgs *a, int i)
 static bool adopt_image(Interp *I, BgiImage *bim, ImgRect r)
 {
     RsImage *px = bim->rgba;
-    int dw = I->doc ? I->doc->w : I->doc_w, dh = I->doc ? I->doc->h : I->doc_h;
+    int dw, dh;
+    interp_doc_size(I, &dw, &dh);
     if (r.x != 0 || r.y != 0 || r.w != bim->w || r.h != bim->h || bim->w != dw ||
         bim->h != dh || bim->index || !px->owns || px->stride != (size_t)px->w * 4 ||
         (I->doc && !I->doc->layers[I->doc->current]->img) || !rs_image_opaque(px))
