@@ -53,8 +53,7 @@ void rs_canvas_lazy_index(RsCanvas *c, uint8_t **home, uint8_t fill)
     c->index_fill = fill;
 }
 
-/* Make the plane: every pixel gets the fill. */
-static uint8_t *make_index(RsCanvas *c)
+uint8_t *rs_canvas_index_make(RsCanvas *c)
 {
     size_t n = (size_t)c->img->w * (size_t)c->img->h;
     uint8_t *p = c->work ? rs_malloc(c->work, n) : NULL;
@@ -80,13 +79,6 @@ static uint8_t *current_index(RsCanvas *c)
     return c->index;
 }
 
-uint8_t *rs_canvas_index_put(RsCanvas *c, uint8_t v)
-{
-    if (current_index(c) || !c->index_home || v == c->index_fill)
-        return c->index;
-    return make_index(c);
-}
-
 uint8_t *rs_canvas_index_for(RsCanvas *c, const RsPaint *p)
 {
     if (current_index(c) || !c->index_home)
@@ -97,7 +89,7 @@ uint8_t *rs_canvas_index_for(RsCanvas *c, const RsPaint *p)
      * leave none; any other combination may leave one */
     if (p->index == RS_NOINDEX && c->index_fill == RS_NOINDEX)
         return NULL;
-    return make_index(c);
+    return rs_canvas_index_make(c);
 }
 
 /* Count n pixels about to be written; false when the run has stopped. */

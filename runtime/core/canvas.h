@@ -85,10 +85,22 @@ void rs_canvas_init(RsCanvas *c, RsImage *img, uint8_t *index, size_t index_stri
  * c->work stops with "out of memory" (rs_stop) and writes are skipped. */
 void rs_canvas_lazy_index(RsCanvas *c, uint8_t **home, uint8_t fill);
 
+/* Make c's plane on demand now (every pixel gets the fill); NULL, with
+ * c->work stopped, when it cannot be allocated. */
+uint8_t *rs_canvas_index_make(RsCanvas *c);
+
 /* The plane through which a write of index v must go: c->index, made first
  * if v differs from the fill; NULL when nothing needs writing (no plane is
- * kept, or v is what every pixel already has). */
-uint8_t *rs_canvas_index_put(RsCanvas *c, uint8_t v);
+ * kept, or v is what every pixel already has). Inline: fills ask once per
+ * span. */
+static inline uint8_t *rs_canvas_index_put(RsCanvas *c, uint8_t v)
+{
+    if (c->index || !c->index_home)
+        return c->index;
+    if (*c->index_home) /* made since by another canvas on the same home */
+        return c->index = *c->index_home;
+    return v == c->index_fill ? NULL : rs_canvas_index_make(c);
+}
 
 /* The same for a write with paint p (whatever its op leaves). */
 uint8_t *rs_canvas_index_for(RsCanvas *c, const RsPaint *p);

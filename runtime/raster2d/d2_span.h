@@ -106,18 +106,6 @@ static inline void d2_store_index(uint8_t *d, size_t n, uint8_t v)
     }
 }
 
-/* The index plane a write of index v goes through (rs_canvas_index_put),
- * with the common answers inline: the plane there is, or none while every
- * pixel already has v. */
-static inline uint8_t *d2_span_plane(RsCanvas *c, uint8_t v)
-{
-    if (c->index)
-        return c->index;
-    if (!c->index_home || (!*c->index_home && v == c->index_fill))
-        return NULL;
-    return rs_canvas_index_put(c, v);
-}
-
 /* Opaque COPY paint over pixels x0..x1 (x0 <= x1) of row y, already
  * clipped: the RGBA and, if the canvas keeps indices, the index plane. */
 static inline void d2_span_solid(RsCanvas *c, int x0, int x1, int y, const RsPaint *p)
@@ -126,7 +114,7 @@ static inline void d2_span_solid(RsCanvas *c, int x0, int x1, int y, const RsPai
     uint32_t v;
     memcpy(&v, p->rgba, 4);
     d2_store_px(rs_px(c->img, x0, y), n, v);
-    uint8_t *ix = d2_span_plane(c, p->index);
+    uint8_t *ix = rs_canvas_index_put(c, p->index);
     if (ix)
         d2_store_index(ix + (size_t)y * c->index_stride + (size_t)x0, n, p->index);
 }
